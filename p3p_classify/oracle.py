@@ -1,0 +1,105 @@
+"""The independent route: resultant + factorisation over Q + certified roots, no table.
+
+For two plane conics F, G over Q with no common factor: shear u = x - t y (t != 0)
+until F is monic in y; then the roots of rho(u) = Res_y(F, G) are the u-coordinates of
+the solutions with their intersection multiplicities.  On each irreducible factor
+phi(u), the first subresultant h1(u) y + h0(u) gives y = -h0/h1 in Q[u]/phi; if h1
+vanishes there, two solutions share u and another shear is tried.  x = u + t y.
+"""
+from __future__ import annotations
+
+from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+
+from .algebraic import factor_over_q, image, roots_of
+
+__all__ = ["oracle_solutions", "check_against_oracle", "OracleMismatch"]
+
+_UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
+
+
+class OracleMismatch(AssertionError):
+    """The table-driven engine and the independent route disagree."""
+
+
+def _dense(coeff_dict) -> fmpq_poly:
+    dense = [fmpq(0)] * (max(coeff_dict, default=-1) + 1)
+    for i, c in coeff_dict.items():
+        dense[i] = c
+    return fmpq_poly(dense)
+
+
+def _in_y(S) -> list[fmpq_poly]:
+    rows: dict[int, dict] = {}
+    for (i, j), c in S.to_dict().items():
+        rows.setdefault(j, {})[i] = c
+    return [_dense(rows.get(j, {})) for j in range(max(rows, default=0) + 1)]
+
+
+def oracle_solutions(P1, P2):
+    """All isolated solutions of P1 = P2 = 0 as (x, y, multiplicity), x, y AlgebraicNumbers.
+
+    Returns None when P1 and P2 share a factor (a curve of solutions).
+    """
+    if P1.gcd(P2).total_degree() > 0:
+        return None
+    u, y = _UY.gens()
+    for t in (1, 2, -1, 3, -2, 5, -3, 7, 11, -5):
+        F, G = P1.compose(u + t * y, y, ctx=_UY), P2.compose(u + t * y, y, ctx=_UY)
+        Fy, Gy = _in_y(F), _in_y(G)
+        if len(Fy) != 3 or Fy[2].degree() != 0:
+            F, G, Fy, Gy = G, F, Gy, Fy
+            if len(Fy) != 3 or Fy[2].degree() != 0:
+                continue
+        rho = _dense({e[0]: c for e, c in F.resultant(G, "y").to_dict().items()})
+        if rho == 0:
+            return None
+        # first subresultant: eliminate y^2 (F's y^2 coefficient is a constant)
+        if len(Gy) == 3:
+            H = [Gy[2] * Fy[k] - Fy[2] * Gy[k] for k in (0, 1)]
+        else:
+            H = (Gy + [fmpq_poly([0])])[:2]
+        out, ok = [], True
+        for phi, mult in factor_over_q(rho):
+            phiq = fmpq_poly(phi)
+            h1, h0 = H[1] % phiq, H[0] % phiq
+            if h1 == 0:
+                ok = False
+                break
+            g, s, _ = h1.xgcd(phiq)
+            yq = (-h0 * s / g[0]) % phiq
+            xq = (fmpq_poly([0, 1]) + t * yq) % phiq
+            for u0 in roots_of(phi):
+                out.append((image(xq, u0), image(yq, u0), mult))
+        if ok:
+            return out
+    raise ArithmeticError("no separating shear found")
+
+
+def _key(num):
+    return (tuple(int(c) for c in num.poly.coeffs()),)
+
+
+def check_against_oracle(result) -> None:
+    """Raise :class:`OracleMismatch` unless the oracle finds the same solutions and multiplicities."""
+    from .solve import es_polynomials
+    P1, P2 = es_polynomials(result.params)
+    sols = oracle_solutions(P1, P2)
+    if sols is None:
+        if not result.infinite:
+            raise OracleMismatch(f"oracle finds a curve of solutions at {result.params}, engine does not")
+        return
+    if result.infinite:
+        raise OracleMismatch(f"engine reports a curve at {result.params}, oracle does not")
+    if len(sols) != len(result.points):
+        raise OracleMismatch(f"{len(result.points)} engine solutions vs {len(sols)} oracle solutions at "
+                             f"{result.params}")
+    unmatched = list(result.points)
+    for x, y, m in sols:
+        for pt in unmatched:
+            if pt.x.equals(x) and pt.y.equals(y):
+                if pt.multiplicity != m:
+                    raise OracleMismatch(f"multiplicity {pt.multiplicity} vs oracle {m} at {result.params}")
+                unmatched.remove(pt)
+                break
+        else:
+            raise OracleMismatch(f"oracle solution ({x!r}, {y!r}) missing from the engine at {result.params}")

@@ -1,0 +1,249 @@
+"""One generic solver that walks the table: classify, solve each applying set, merge, certify.
+
+>>> res = solve(0, "1/2", 0, "1/3", "2/3")
+>>> res.components, res.n_complex, [s.multiplicity for s in res.solutions]
+([12], 2, [1, 1])
+>>> res.solutions[0].digits(10)
+('4', '1.414213562')
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+
+from .algebraic import BASE_PREC, factor_over_q, precision, roots_of, select_root, eval_q, primitive
+from .classify import Classification, classify_point
+from .decomposition import FREE, PARAMETERS, TriangularSet
+from .multiplicity import intersection_multiplicities
+from .numbers import to_rationals
+from .physical import realizability
+from .points import Point, in_y
+from .polynomials import XY, compiled
+
+__all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials"]
+
+Solution = Point
+
+
+def es_polynomials(params):
+    """p1, p2 specialised (fmpq_mpoly in x, y)."""
+    return compiled("p1").specialise(params), compiled("p2").specialise(params)
+
+
+@dataclass
+class SolveResult:
+    params: tuple
+    classification: Classification
+    points: list = field(default_factory=list)          # every distinct complex solution (isolated)
+    infinite: bool = False
+    curves: list = field(default_factory=list)          # irreducible common factors of p1, p2 (strings)
+    realizable: dict = field(default_factory=dict)
+    table1: list = field(default_factory=list)
+    warnings: list = field(default_factory=list)
+
+    @property
+    def components(self):
+        return self.classification.components
+
+    @property
+    def triangular_sets(self):
+        return self.classification.sets
+
+    @property
+    def vanishing(self):
+        return self.classification.vanishing
+
+    @property
+    def n_complex(self) -> int:
+        return len(self.points)
+
+    @property
+    def real_solutions(self):
+        return [pt for pt in self.points if pt.is_real]
+
+    @property
+    def n_real(self) -> int:
+        return len(self.real_solutions)
+
+    @property
+    def solutions(self):
+        """Physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
+        return sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)), key=_sort_key)
+
+    def distances(self, pt: Point, digits: int = 30):
+        """(X/c', Y/c', Z/c') as decimal strings: Z/c' = 1/sqrt(v), X = x Z, Y = y Z."""
+        prec = int(digits * 3.33) + 40
+        xb, yb = pt.balls(prec)
+        with precision(prec):
+            r = acb(self.params[2])
+            z = 1 / (xb * xb + yb * yb - r * xb * yb).sqrt()
+            vals = (xb * z, yb * z, z)
+        from .algebraic import ball_to_decimal
+        return tuple(ball_to_decimal(v.real, digits) for v in vals)
+
+
+def _sort_key(pt: Point):
+    xb, yb = pt.balls(128)
+    return (xb.real.mid(), yb.real.mid())
+
+
+def is_physical(pt: Point, params) -> bool:
+    if not pt.is_real:
+        return False
+    r = params[2]
+    v = [fmpq_poly([0, 0, 1]), fmpq_poly([0, -r]), fmpq_poly([1])]  # x^2 + (-r x) y + y^2
+    return (pt.x.sign() > 0 and pt.sign([fmpq_poly([0]), fmpq_poly([1])]) > 0 and pt.sign(v) > 0)
+
+
+def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
+    c0, c1, c2 = (c % phi for c in coeffs)
+    disc = (c1 * c1 - 4 * c2 * c0) % phi
+    inv2 = _inv(2 * c2, phi)
+    if disc == 0:
+        return [Point(x, phi, y_of_x=(-c1 * inv2) % phi, sets=sets)]
+    # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
+    psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (c0, c1, c2)))]
+
+    def candidate(sign):
+        def enclosure(prec):
+            with precision(prec):
+                xb = x.ball(prec)
+                d = eval_q(disc, xb)
+                s = d.sqrt() if not d.real < 0 else (-d).sqrt() * acb(0, 1)
+                return (-eval_q(c1, xb) + sign * s) / (2 * eval_q(c2, xb))
+        return enclosure
+
+    out = []
+    for sign in (1, -1):
+        y = select_root(psi_factors, candidate(sign))
+        out.append(Point(x, phi, quadratic=(c2, c1, c0), y=y, sets=sets))
+    return out
+
+
+def _inv(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
+    g, s, _ = c.xgcd(phi)
+    return s / g[0]
+
+
+_XY_RES = fmpq_mpoly_ctx.get(("x", "Y"), "lex")
+
+
+def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
+    x, Y = _XY_RES.gens()
+    def lift(poly):
+        return sum((c * x ** i for i, c in enumerate(poly.coeffs()) if c != 0), _XY_RES.from_dict({}))
+    g = sum((lift(c) * Y ** j for j, c in enumerate(coeffs)), _XY_RES.from_dict({}))
+    res = lift(phi).resultant(g, "x")
+    dense = [fmpq(0)] * (res.degrees()[1] + 1)
+    for (_, j), v in res.to_dict().items():
+        dense[j] = v
+    return fmpq_poly(dense)
+
+
+def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
+    """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve)."""
+    fx, gy = ts.chain
+    if fx == FREE:
+        return [], True
+    f = compiled(fx).specialise_univariate(params)
+    if f == 0:
+        return [], True
+    if f.degree() <= 0:
+        return [], False
+    points = []
+    curve = False
+    g = compiled(gy).specialise_in_y(params) if gy != FREE else None
+    for factor, _ in factor_over_q(f):
+        phi = fmpq_poly(factor)
+        xs = roots_of(factor)
+        if g is None:
+            curve = True
+            continue
+        d = len(g) - 1          # y-degree of the set's polynomial on this stratum
+        init = g[d] % phi
+        if init == 0:
+            if d == 0:
+                curve = True   # g vanishes on the whole vertical line
+            continue           # the initial vanishes: these roots belong to other sets
+        if d == 0:
+            continue
+        for x in xs:
+            if d == 1:
+                points.append(Point(x, phi, y_of_x=(-g[0] * _inv(g[1] % phi, phi)) % phi, sets=[ts.name]))
+            elif d == 2:
+                points.extend(_quadratic_roots(phi, g, x, [ts.name]))
+            else:
+                raise ValueError(f"{ts.name}: y-degree {d} is not supported")
+    return points, curve
+
+
+def _merge(points: list[Point]) -> list[Point]:
+    out: list[Point] = []
+    for pt in points:
+        for seen in out:
+            if seen.same_as(pt):
+                seen.sets.extend(s for s in pt.sets if s not in seen.sets)
+                break
+        else:
+            out.append(pt)
+    return out
+
+
+def _curves(params):
+    P1, P2 = es_polynomials(params)
+    g = P1.gcd(P2)
+    if g.total_degree() <= 0:
+        return []
+    _, factors = g.factor()
+    return [str(f) for f, _ in factors]
+
+
+def solve_point(params: tuple, verify: bool = False) -> SolveResult:
+    cls = classify_point(params)
+    collected, infinite = [], False
+    for ts in cls.triangular_sets:
+        pts, curve = _solve_set(ts, params)
+        collected.extend(pts)
+        infinite |= curve
+    points = _merge(collected)
+    result = SolveResult(params, cls, points, infinite)
+    if not cls.sets:
+        raise AssertionError(f"no triangular set applies at {params}: the table is incomplete")
+    if infinite:
+        result.curves = _curves(params)
+        P1, P2 = es_polynomials(params)
+        g = P1.gcd(P2)
+        curve_polys = [in_y(f) for f, _ in g.factor()[1]]
+        result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
+        result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
+    else:
+        intersection_multiplicities(params, result.points)
+    result.realizable = realizability(params)
+    result.table1 = _table1_check(cls, result.points)
+    for row in result.table1:
+        if row["exceeded"]:
+            result.warnings.append(f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']}")
+    if verify:
+        from .oracle import check_against_oracle
+        check_against_oracle(result)
+    return result
+
+
+def _table1_check(cls: Classification, points) -> list[dict]:
+    rows = []
+    for ts in cls.triangular_sets:
+        count = sum(1 for pt in points if ts.name in pt.sets)
+        rows.append({"set": ts.name, "component": ts.component, "count": count, "bound": ts.bound,
+                     "exceeded": ts.bound is not None and count > ts.bound})
+    return rows
+
+
+def solve(p, q, r, a, b, verify: bool = False) -> SolveResult:
+    """Classify and solve the P3P system ES exactly at rational parameters.
+
+    Values may be int, Fraction, str ("-3/7", "0.125"), float (read as its exact binary
+    value), sympy Rational or flint fmpq.  ``verify=True`` also runs the independent
+    route (:mod:`p3p_classify.oracle`) and raises on any disagreement.
+    """
+    return solve_point(to_rationals((p, q, r, a, b), PARAMETERS), verify=verify)
