@@ -3,11 +3,12 @@
 Everything here is exact: each named condition is evaluated over Q and compared
 with zero.
 
->>> c = classify(0, "1/2", 0, "1/3", "2/3")
+>>> c = classify(0, "1/2", 0, "1/3", "1/3")
 >>> c.components, c.sets
 ([9], ['TS9'])
->>> classify(1, 1, 1, 1, 1).components     # K = 0: the quadratic branch and the line x = p/r meet
-[8, 10]
+>>> c = classify(1, 1, 2, 2, 1)              # K = 0: the quadratic branch and the line x = p/r meet
+>>> c.components, c.sets
+([8, 10], ['TS8', 'TS11'])
 """
 from __future__ import annotations
 

@@ -4,7 +4,9 @@ For two plane conics F, G over Q with no common factor: shear u = x - t y (t != 
 until F is monic in y; then the roots of rho(u) = Res_y(F, G) are the u-coordinates of
 the solutions with their intersection multiplicities.  On each irreducible factor
 phi(u), the first subresultant h1(u) y + h0(u) gives y = -h0/h1 in Q[u]/phi; if h1
-vanishes there, two solutions share u and another shear is tried.  x = u + t y.
+vanishes there, F and G are proportional on that fibre: one solution if the fibre's
+quadratic has a double root (as at a common singular point), otherwise two
+solutions share u and another shear is tried.  x = u + t y.
 """
 from __future__ import annotations
 
@@ -62,11 +64,17 @@ def oracle_solutions(P1, P2):
         for phi, mult in factor_over_q(rho):
             phiq = fmpq_poly(phi)
             h1, h0 = H[1] % phiq, H[0] % phiq
-            if h1 == 0:
-                ok = False
-                break
-            g, s, _ = h1.xgcd(phiq)
-            yq = (-h0 * s / g[0]) % phiq
+            if h1 != 0:
+                g, s, _ = h1.xgcd(phiq)
+                yq = (-h0 * s / g[0]) % phiq
+            else:
+                # F and G are proportional on this fibre (e.g. a common singular point):
+                # one solution iff F's fibre has a double root, otherwise shear again
+                f0, f1, f2 = (c % phiq for c in Fy)
+                if (f1 * f1 - 4 * f2 * f0) % phiq != 0:
+                    ok = False
+                    break
+                yq = (-f1 / (2 * f2)) % phiq
             xq = (fmpq_poly([0, 1]) + t * yq) % phiq
             for u0 in roots_of(phi):
                 out.append((image(xq, u0), image(yq, u0), mult))

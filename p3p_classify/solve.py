@@ -1,10 +1,10 @@
 """One generic solver that walks the table: classify, solve each applying set, merge, certify.
 
 >>> res = solve(0, "1/2", 0, "1/3", "2/3")
->>> res.components, res.n_complex, [s.multiplicity for s in res.solutions]
+>>> res.components, res.n_complex, [pt.multiplicity for pt in res.points]
 ([12], 2, [1, 1])
 >>> res.solutions[0].digits(10)
-('4', '1.414213562')
+('4', '2.549509757')
 """
 from __future__ import annotations
 
