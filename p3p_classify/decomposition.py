@@ -20,7 +20,7 @@ from the seed.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 __all__ = ["PARAMETERS", "UNKNOWNS", "POLYNOMIALS", "CONDITIONS", "TriangularSet", "TABLE", "FREE",
            "SEED", "CORRECTED", "ADDED"]

@@ -59,7 +59,8 @@ def check_resultant():
 
 def check_quartic_irreducible():
     """R is irreducible over Q(p, q, r, a, b) (as a polynomial over Z[p,q,r,a,b])."""
-    return len(sp.factor_list(T("R"))[1]) == 1 and sp.factor_list(T("R"))[1][0][1] == 1
+    factors = sp.factor_list(T("R"))[1]
+    return len(factors) == 1 and factors[0][1] == 1
 
 
 def check_linear_combination():

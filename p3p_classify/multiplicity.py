@@ -9,7 +9,7 @@ distinct solutions, so that no two solutions share u.
 """
 from __future__ import annotations
 
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import fmpq_mpoly_ctx
 
 from .algebraic import BASE_PREC, eval_q, precision
 from .points import in_y
@@ -45,7 +45,7 @@ def intersection_multiplicities(params, points) -> None:
             if S1.degrees()[1] < 2 or not _y2_constant(S1):
                 continue
         res = S1.resultant(S2, "y")
-        rho = _univariate(res)
+        rho = in_y(res)[0]   # res is free of y
         if rho == 0:
             continue
         _, sqf = rho.factor_squarefree()
@@ -60,14 +60,6 @@ def intersection_multiplicities(params, points) -> None:
 def _y2_constant(S) -> bool:
     terms = {e: c for e, c in S.to_dict().items() if e[1] == 2}
     return len(terms) == 1 and (0, 2) in terms
-
-
-def _univariate(res) -> fmpq_poly:
-    d = res.to_dict()
-    dense = [fmpq(0)] * (max((e[0] for e in d), default=-1) + 1)
-    for (i, _), c in d.items():
-        dense[i] = c
-    return fmpq_poly(dense)
 
 
 def _which_factor(sqf, pt, t) -> int:

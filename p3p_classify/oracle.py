@@ -10,9 +10,10 @@ solutions share u and another shear is tried.  x = u + t y.
 """
 from __future__ import annotations
 
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import fmpq_mpoly_ctx, fmpq_poly
 
 from .algebraic import factor_over_q, image, roots_of
+from .points import in_y
 
 __all__ = ["oracle_solutions", "check_against_oracle", "OracleMismatch"]
 
@@ -21,20 +22,6 @@ _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 class OracleMismatch(AssertionError):
     """The table-driven engine and the independent route disagree."""
-
-
-def _dense(coeff_dict) -> fmpq_poly:
-    dense = [fmpq(0)] * (max(coeff_dict, default=-1) + 1)
-    for i, c in coeff_dict.items():
-        dense[i] = c
-    return fmpq_poly(dense)
-
-
-def _in_y(S) -> list[fmpq_poly]:
-    rows: dict[int, dict] = {}
-    for (i, j), c in S.to_dict().items():
-        rows.setdefault(j, {})[i] = c
-    return [_dense(rows.get(j, {})) for j in range(max(rows, default=0) + 1)]
 
 
 def oracle_solutions(P1, P2):
@@ -47,12 +34,12 @@ def oracle_solutions(P1, P2):
     u, y = _UY.gens()
     for t in (1, 2, -1, 3, -2, 5, -3, 7, 11, -5):
         F, G = P1.compose(u + t * y, y, ctx=_UY), P2.compose(u + t * y, y, ctx=_UY)
-        Fy, Gy = _in_y(F), _in_y(G)
+        Fy, Gy = in_y(F), in_y(G)
         if len(Fy) != 3 or Fy[2].degree() != 0:
             F, G, Fy, Gy = G, F, Gy, Fy
             if len(Fy) != 3 or Fy[2].degree() != 0:
                 continue
-        rho = _dense({e[0]: c for e, c in F.resultant(G, "y").to_dict().items()})
+        rho = in_y(F.resultant(G, "y"))[0]   # free of y
         if rho == 0:
             return None
         # first subresultant: eliminate y^2 (F's y^2 coefficient is a constant)

@@ -12,7 +12,7 @@ from flint import acb, fmpq, fmpq_poly
 
 from .algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
 
-__all__ = ["Point", "in_y", "evaluate_in_y"]
+__all__ = ["Point", "in_y", "evaluate_in_y", "inverse_mod"]
 
 
 def in_y(mpoly) -> list[fmpq_poly]:
@@ -38,7 +38,7 @@ def evaluate_in_y(E: list[fmpq_poly], xb, yb):
     return total
 
 
-def _inverse_mod(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
+def inverse_mod(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
     g, s, _ = c.xgcd(phi)
     if g.degree() != 0:
         raise ZeroDivisionError("not invertible modulo phi")
@@ -88,7 +88,7 @@ class Point:
                 total = (total * self.y_of_x + coeff) % phi
             return [total]
         c2, c1, c0 = self.quadratic
-        inv = _inverse_mod(c2, phi)
+        inv = inverse_mod(c2, phi)
         m1, m0 = (-c1 * inv) % phi, (-c0 * inv) % phi   # y^2 = m1 y + m0
         e1, e0 = fmpq_poly([0]), fmpq_poly([0])
         for coeff in reversed(E):  # multiply (e1 y + e0) by y, reduce, add coeff
@@ -110,7 +110,7 @@ class Point:
             return red[0] == 0
         e0, e1 = red
         phi = self.phi
-        ystar = (-e0 * _inverse_mod(e1, phi)) % phi     # E = 0 forces y = ystar(x)
+        ystar = (-e0 * inverse_mod(e1, phi)) % phi     # E = 0 forces y = ystar(x)
         c2, c1, c0 = self.quadratic
         if (c2 * ystar * ystar + c1 * ystar + c0) % phi != 0:
             return False

@@ -12,14 +12,14 @@ from dataclasses import dataclass, field
 
 from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from .algebraic import BASE_PREC, factor_over_q, precision, roots_of, select_root, eval_q, primitive
+from .algebraic import eval_q, factor_over_q, precision, roots_of, select_root
 from .classify import Classification, classify_point
 from .decomposition import FREE, PARAMETERS, TriangularSet
 from .multiplicity import intersection_multiplicities
 from .numbers import to_rationals
 from .physical import realizability
-from .points import Point, in_y
-from .polynomials import XY, compiled
+from .points import Point, in_y, inverse_mod
+from .polynomials import compiled
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials"]
 
@@ -99,7 +99,7 @@ def is_physical(pt: Point, params) -> bool:
 def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
     c0, c1, c2 = (c % phi for c in coeffs)
     disc = (c1 * c1 - 4 * c2 * c0) % phi
-    inv2 = _inv(2 * c2, phi)
+    inv2 = inverse_mod(2 * c2, phi)
     if disc == 0:
         return [Point(x, phi, y_of_x=(-c1 * inv2) % phi, sets=sets)]
     # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
@@ -119,11 +119,6 @@ def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
         y = select_root(psi_factors, candidate(sign))
         out.append(Point(x, phi, quadratic=(c2, c1, c0), y=y, sets=sets))
     return out
-
-
-def _inv(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
-    g, s, _ = c.xgcd(phi)
-    return s / g[0]
 
 
 _XY_RES = fmpq_mpoly_ctx.get(("x", "Y"), "lex")
@@ -170,7 +165,7 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
             continue
         for x in xs:
             if d == 1:
-                points.append(Point(x, phi, y_of_x=(-g[0] * _inv(g[1] % phi, phi)) % phi, sets=[ts.name]))
+                points.append(Point(x, phi, y_of_x=(-g[0] * inverse_mod(g[1] % phi, phi)) % phi, sets=[ts.name]))
             elif d == 2:
                 points.extend(_quadratic_roots(phi, g, x, [ts.name]))
             else:
