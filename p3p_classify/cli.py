@@ -1,4 +1,4 @@
-"""Command line: ``p3p-classify solve | batch | derive`` (thin client of the library API)."""
+"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate`` (thin client of the library API)."""
 from __future__ import annotations
 
 import argparse
@@ -142,6 +142,8 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--check", action="store_true", required=True)
     d.add_argument("-v", "--verbose", action="store_true")
     d.set_defaults(func=_cmd_derive)
+    from .cli_geometry import add_commands
+    add_commands(sub)            # pose-batch, generate
     return ap
 
 

@@ -1,0 +1,225 @@
+"""Solutions of ES -> camera poses, and fourth-point selection.
+
+For a physical solution (x, y): Z = c'/sqrt(v) with v = x^2 + y^2 - r x y, X = x Z,
+Y = y Z are the distances |OA|, |OB|, |OC|; the camera-frame points are
+P_i = depth_i * u_i (u_i the unit bearings).  The rotation is the unique linear map
+sending the world triangle frame [B-A, C-A, (B-A)x(C-A)] to the camera one (the two
+triangles are congruent, so it is a rotation), and t = P_A - R A:
+``x_cam = R X_world + t`` as in OpenCV and PoseLib.  All of it is exact rational
+arithmetic when the depths and unit bearings are rational (scenes from
+:mod:`p3p_classify.generator`), and certified ball arithmetic otherwise.
+
+>>> from p3p_classify.geometry import scene
+>>> s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [1, 2, 3]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]])
+>>> res = solve_scene(s)                  # camera at the origin, R = I, t = 0
+>>> [pose.depths[:3] for pose in res.poses]
+[(4, 7/5, 5), (4, 5, 5), (4, 5, 7/5)]
+>>> res.selected, res.poses[1].R == ((1, 0, 0), (0, 1, 0), (0, 0, 1)), res.poses[1].multiplicity
+(1, True, 2)
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from decimal import Decimal, localcontext
+
+from flint import arb, fmpq
+
+from . import linalg as la
+from .algebraic import arb_interval, ball_to_decimal, precision
+from .geometry import Scene, rational_sqrt
+from .solve import SolveResult, solve_point
+
+__all__ = ["Pose", "SceneResult", "solve_scene", "poses_from", "rodrigues"]
+
+
+def _decimal(value, digits: int) -> str:
+    if isinstance(value, fmpq):
+        with localcontext() as c:
+            c.prec = digits
+            d = Decimal(int(value.p)) / Decimal(int(value.q))
+        return format(d, "f") if abs(d.adjusted()) < 25 else str(d)
+    return ball_to_decimal(value, digits)
+
+
+def _tight(values, digits: int) -> bool:
+    """Are all balls tight enough for ``digits`` correct significant digits (or exact)?"""
+    for v in values:
+        if isinstance(v, fmpq):
+            continue
+        if not v.is_finite():
+            return False
+        mag = abs(v.mid()) if not v.mid() == 0 else arb(1)
+        if not v.rad() < mag * arb(10) ** (-digits - 3) and not v.rad() < arb(10) ** (-digits - 3):
+            return False
+    return True
+
+
+@dataclass
+class Pose:
+    """One camera pose explaining the scene: ``x_cam = R X_world + t``.
+
+    Entries are fmpq when ``exact``, else certified arb balls at the precision used.
+    """
+    R: tuple
+    t: tuple
+    depths: tuple                 # |OA|, |OB|, |OC| (and |OD| if a fourth point was given)
+    camera_points: tuple
+    exact: bool
+    solution: object              # the Point (x, y) of ES
+    multiplicity: int | None = None
+
+    def as_dict(self, digits: int = 30) -> dict:
+        return {"R": [[_decimal(v, digits) for v in row] for row in self.R],
+                "t": [_decimal(v, digits) for v in self.t],
+                "depths": [_decimal(v, digits) for v in self.depths[:3]],
+                "multiplicity": self.multiplicity, "exact": self.exact}
+
+    def numpy(self):
+        """(R, t) as float64 numpy arrays (3x3 and 3,)."""
+        import numpy as np
+        return (np.array([[float(v) if isinstance(v, fmpq) else float(v.mid()) for v in row] for row in self.R]),
+                np.array([float(v) if isinstance(v, fmpq) else float(v.mid()) for v in self.t]))
+
+    def to_opencv(self):
+        """(rvec, tvec) as OpenCV uses them: Rodrigues vector and translation, float64 (3, 1)."""
+        R, t = self.numpy()
+        return rodrigues(R).reshape(3, 1), t.reshape(3, 1)
+
+    def to_poselib(self):
+        """PoseLib-style (R, t); a ``poselib.CameraPose`` if poselib is installed."""
+        R, t = self.numpy()
+        try:
+            import poselib
+        except ImportError:
+            return R, t
+        pose = poselib.CameraPose()
+        pose.R, pose.t = R, t
+        return pose
+
+
+def rodrigues(R):
+    """Rotation matrix -> rotation vector (axis * angle), as cv2.Rodrigues, in float64."""
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    cos = max(-1.0, min(1.0, (np.trace(R) - 1) / 2))
+    angle = math.acos(cos)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if angle < 1e-12:
+        return w / 2
+    if math.pi - angle < 1e-6:                        # near pi: axis from the symmetric part
+        axis = np.sqrt(np.maximum((np.diag(R) + 1) / 2, 0))
+        k = int(np.argmax(axis))
+        axis[:] = (R[k] + R[:, k]) / 2 / axis[k] if axis[k] > 0 else axis
+        axis[k] = math.sqrt(max((R[k, k] + 1) / 2, 0))
+        axis /= np.linalg.norm(axis)
+        if np.dot(axis, w) < 0:
+            axis = -axis
+        return axis * angle
+    return w / (2 * math.sin(angle)) * angle
+
+
+def _exact_depths(s: Scene, pt):
+    """(X, Y, Z) as fmpq if the solution and Z are rational, else None."""
+    x, y = pt.x.rational, pt.y.rational
+    if x is None or y is None:
+        return None
+    r = s.params[2]
+    z = rational_sqrt(s.c2 / (x * x + y * y - r * x * y))
+    return None if z is None else (x * z, y * z, z)
+
+
+def _pose(s: Scene, pt, depths, prec: int) -> Pose:
+    units = [s.unit_bearing(i, prec) for i in range(3)]
+    with precision(prec):
+        P = [la.scale(d, u) for d, u in zip(depths, units)]
+        A, B, C = s.world[:3]
+        eb, ec = la.sub(B, A), la.sub(C, A)
+        Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
+        cb, cc = la.sub(P[1], P[0]), la.sub(P[2], P[0])
+        R = la.matmul(la.columns(cb, cc, la.cross(cb, cc)), Mw)
+        t = la.sub(P[0], la.matvec(R, A))
+        exact = all(isinstance(v, fmpq) for row in R for v in row) and all(isinstance(v, fmpq) for v in t)
+        depths, cams = tuple(depths), tuple(P)
+        if s.has_fourth_point:
+            PD = la.add(la.matvec(R, s.world[3]), t)
+            cams += (PD,)
+            depths += (_norm(PD),)
+    return Pose(R, t, depths, cams, exact, pt, pt.multiplicity)
+
+
+def _norm(v):
+    n2 = la.norm2(v)
+    if isinstance(n2, fmpq):
+        root = rational_sqrt(n2)
+        if root is not None:
+            return root
+        n2 = arb(n2)
+    return n2.sqrt()
+
+
+def _ball_depths(s: Scene, pt, prec: int):
+    xb, yb = pt.balls(prec)
+    with precision(prec):
+        x, y, r = xb.real, yb.real, arb(s.params[2])
+        z = (arb(s.c2) / (x * x + y * y - r * x * y)).sqrt()
+        return (x * z, y * z, z)
+
+
+def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
+    """A pose for every physical solution, sorted by |OA| then |OB|, tight to ``digits``."""
+    out = []
+    for pt in result.solutions:
+        depths = _exact_depths(s, pt)
+        prec = int(digits * 3.33) + 64
+        while True:
+            pose = _pose(s, pt, depths if depths is not None else _ball_depths(s, pt, prec), prec)
+            values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
+            if _tight(values, digits):
+                break
+            prec *= 2
+        out.append(pose)
+    out.sort(key=lambda ps: tuple(_mid(d) for d in ps.depths[:2]))
+    return out
+
+
+def _mid(v):
+    if isinstance(v, fmpq):
+        return v
+    lo, hi = arb_interval(v)
+    return (lo + hi) / 2
+
+
+@dataclass
+class SceneResult:
+    """What :func:`solve_scene` returns: the engine's result plus poses and the fourth-point choice."""
+    scene: Scene
+    result: SolveResult
+    poses: list
+    selected: int | None = None
+    selection: dict = field(default_factory=dict)
+
+    @property
+    def infinite(self) -> bool:
+        return self.result.infinite
+
+    @property
+    def flags(self) -> list:
+        return self.scene.flags + self.result.warnings
+
+
+def solve_scene(s: Scene, digits: int = 30, verify: bool = False) -> SceneResult:
+    """Solve a scene: all physical poses, and the pose D confirms when a fourth point is given.
+
+    A curve of solutions (camera on the circumcircle cylinder with coplanar rays)
+    gives ``infinite`` True and no pose list.
+    """
+    from .fourth_point import select
+    result = solve_point(s.params, verify=verify)
+    if result.infinite:
+        return SceneResult(s, result, [], None, {"reason": "not isolated: " + "; ".join(result.curves)})
+    poses = poses_from(s, result, digits)
+    out = SceneResult(s, result, poses)
+    if s.has_fourth_point and poses:
+        out.selected, out.selection = select(s, poses)
+    return out

@@ -1,0 +1,194 @@
+"""Geometry front end: exact round trips, poses, fourth point, bad input, rationalisation."""
+import json
+import random
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from flint import fmpq
+
+from p3p_classify import linalg as la
+from p3p_classify.generator import KINDS, UNREACHABLE, cayley, generate
+from p3p_classify.geometry import GeometryError, scene
+from p3p_classify.numbers import InputError
+from p3p_classify.pose import solve_scene
+
+CURVE_KINDS = {"circumcircle", "coplanar rays,K=0"}
+
+
+def _truth(rec):
+    t = rec["truth"]
+    return (tuple(tuple(fmpq(*map(int, c.split("/"))) if "/" in c else fmpq(int(c)) for c in row) for row in t["R"]),
+            tuple(fmpq(*map(int, c.split("/"))) if "/" in c else fmpq(int(c)) for c in t["t"]))
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_round_trip_exact(kind):
+    """The true pose is among the poses, exactly; poses = physical solutions; D selects the truth."""
+    for seed in range(6):
+        rec = generate(kind, random.Random(seed))
+        s = scene(rec["world"], rec["bearings"])
+        assert s.exact and s.rationalised is None
+        res = solve_scene(s)
+        R, t = _truth(rec)
+        if res.infinite:
+            assert kind in CURVE_KINDS or rec["truth"]["infinite"]
+            assert res.poses == [] and res.result.curves
+            continue
+        assert len(res.poses) == len(res.result.solutions)
+        hits = [i for i, pose in enumerate(res.poses) if pose.exact and pose.R == R and pose.t == t]
+        assert hits == [rec["truth"]["true_index"]]
+        assert res.selected == hits[0], res.selection
+        assert la.matmul(R, la.transpose(R)) == la.identity(fmpq(1))
+
+
+def test_danger_cylinder_true_solution_is_double():
+    for seed in range(10):
+        rec = generate("danger-cylinder", random.Random(seed))
+        sols = rec["truth"]["solutions"]
+        assert sols[rec["truth"]["true_index"]]["multiplicity"] == 2
+
+
+def test_perturbed_family_moves_off_the_stratum():
+    rec = generate("danger-cylinder", random.Random(3), perturb=fmpq(1, 10**6))
+    assert rec["truth"]["perturb"] == "1/1000000"
+    assert all(s["multiplicity"] == 1 for s in rec["truth"]["solutions"])
+    on = generate("K=0", random.Random(3))
+    off = generate("K=0", random.Random(3), perturb=fmpq(1, 1000))
+    assert on["truth"]["components"] == [8, 10] and off["truth"]["components"] == [1]
+
+
+def test_unreachable_strata_are_explained():
+    assert "seed I0=0" in UNREACHABLE and "3/4" in UNREACHABLE["seed I0=0"]
+    with pytest.raises(ValueError, match="Gram"):
+        generate("seed I0=0")
+
+
+def test_float_numpy_input_matches_truth():
+    rec = generate("generic", random.Random(11))
+    world = np.array([[float(fmpq(*map(int, c.split("/"))) if "/" in c else int(c)) for c in P] for P in rec["world"]])
+    bear = np.array([[float(fmpq(*map(int, c.split("/"))) if "/" in c else int(c)) for c in u] for u in rec["bearings"]])
+    s = scene(world, bear)
+    assert not s.exact and s.rationalised["max_angle_rad"] <= fmpq(1, 10**30)
+    res = solve_scene(s, digits=20)
+    R, t = _truth(rec)
+    Rf = np.array([[float(v) for v in row] for row in R])
+    assert any(np.abs(pose.numpy()[0] - Rf).max() < 1e-12 for pose in res.poses)
+    assert res.selected is not None and res.selection["method"] == "residual"
+    Rs, ts = res.poses[res.selected].numpy()
+    assert np.abs(Rs - Rf).max() < 1e-12
+
+
+def test_fourth_point_exact_ambiguity_is_reported():
+    # poses 1 and 2 share the depths of A and B; D on the line AB cannot tell them apart
+    s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [6, 0, 4]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [3, 0, 2]])
+    res = solve_scene(s)
+    assert res.selected is None and res.selection["ambiguous"]
+    assert len(res.selection["exact_matches"]) == 2
+
+
+def test_fourth_point_selects_exactly_when_it_matches():
+    s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [1, 2, 3]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]])
+    res = solve_scene(s)
+    assert res.selected == 1 and res.selection == {"exact_matches": [1], "method": "exact", "ambiguous": False}
+
+
+def test_rationalisation_reports_lost_degeneracy():
+    # bearings (1,0,1), (0,1,2) have irrational cosines; the exact parameters lie on a0 = 0
+    s = scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [1, 0, 1], [0, 1, 2]])
+    assert s.rationalised["bearings"] == ["B", "C"]
+    assert s.rationalised["strata_lost"] == ["a0"]
+    assert any("DEGENERACY LOST" in f for f in s.flags)
+
+
+def test_same_square_class_bearings_stay_exact():
+    # |f|^2 = 2, 8, 18: all products are squares, so the cosines are rational
+    s = scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[1, 1, 0], [2, 0, 2], [0, 3, 3]])
+    assert s.exact and s.params[:3] == (fmpq(1), fmpq(1), fmpq(1))
+
+
+def test_coplanar_rays_are_flagged_and_solved():
+    rec = generate("coplanar rays", random.Random(2))
+    s = scene(rec["world"], rec["bearings"])
+    res = solve_scene(s)
+    assert any("coplanar" in f for f in s.flags) and res.poses
+
+
+@pytest.mark.parametrize("world, bearings, kw, message", [
+    ([[0, 0, 0], [1, 1, 1], [2, 2, 2]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {}, "collinear"),
+    ([[0, 0, 0], [0, 0, 0], [2, 2, 2]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {}, "coincide"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 0, 0]], [[0, 0, 1], [0, 1, 1], [1, 0, 1], [1, 1, 1]], {}, "B and D coincide"),
+    ([[0, 0, 0], [1, 0, 0]], [[0, 0, 1], [0, 1, 1]], {}, "expected 3 or 4 rows"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {}, r"world\[2\]: expected 3 coordinates"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 1, 1]], {}, "bearings: expected 3 rows"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 1, 1], [float("nan"), 0, 1]], {}, "not a finite number"),
+    ([[0, 0, 0], [1, 0, float("inf")], [0, 1, 0]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {}, "not a finite number"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 0, 0], [1, 0, 1]], {}, "zero vector"),
+    ([[0, 0, 0], [1, 0, "x"], [0, 1, 0]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {}, "not a number"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], None, {"pixels": [[1, 2], [3, 4], [5, 6]]}, "need a camera matrix"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], None, {"pixels": [[1, 2], [3, 4], [5, 6]], "K": [[1, 0, 0], [0, 1, 0], [0, 0, 0]]},
+     "singular"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], None, {}, "either bearings"),
+    (5, [[0, 0, 1]], {}, "expected a list"),
+])
+def test_bad_geometry_gets_a_specific_error(world, bearings, kw, message):
+    with pytest.raises(InputError, match=message):
+        scene(world, bearings, **kw)
+
+
+def test_geometry_error_is_an_input_error():
+    assert issubclass(GeometryError, InputError)
+
+
+def test_pose_converters_match_rotation():
+    rec = generate("generic", random.Random(5))
+    res = solve_scene(scene(rec["world"], rec["bearings"]))
+    pose = res.poses[rec["truth"]["true_index"]]
+    R, t = pose.numpy()
+    rvec, tvec = pose.to_opencv()
+    angle = np.linalg.norm(rvec)
+    k = (rvec / angle).ravel()
+    Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    assert np.allclose(np.eye(3) + np.sin(angle) * Kx + (1 - np.cos(angle)) * Kx @ Kx, R, atol=1e-12)
+    assert np.allclose(tvec.ravel(), t)
+
+
+def test_cayley_is_a_rotation():
+    R = cayley((fmpq(1, 3), fmpq(-2, 5), fmpq(7, 4)))
+    assert la.matmul(R, la.transpose(R)) == la.identity(fmpq(1)) and la.det(R) == 1
+
+
+def _run(*args, stdin=None):
+    return subprocess.run([sys.executable, "-m", "p3p_classify.cli", *args], input=stdin,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_generate_then_pose_batch_round_trip(tmp_path):
+    scenes = tmp_path / "scenes.jsonl"
+    out = _run("generate", "--kind", "danger-cylinder", "-n", "3", "--seed", "4", "-o", str(scenes))
+    assert out.returncode == 0, out.stderr
+    lines = scenes.read_text().splitlines()
+    bad = ['not json', '[1, 2]', '{"world": [[0,0,0],[1,0,0],[0,1,0]], "bearings": [[0,0,1],[0,1,1],[NaN,0,1]]}',
+           '{"bearings": []}', '{"world": [[0,0,0],[1,0,0],[0,1,0]], "bearings": [[0,0,1],[0,1,1],[1,0,1]], "poses": 1}']
+    inp = "\n".join(lines[:1] + bad + lines[1:]) + "\n"
+    out = _run("pose-batch", "-", "--digits", "25", stdin=inp)
+    assert out.returncode == 0, out.stderr
+    rows = [json.loads(x) for x in out.stdout.splitlines()]
+    assert len(rows) == 8
+    good = [rows[0]] + rows[6:]
+    for row in good:
+        assert row["error"] is None
+        assert row["selected"] == row["truth"]["true_index"]
+        assert len(row["poses"]) == len(row["truth"]["solutions"])
+        depths = [p["depths"] for p in row["poses"]]
+        assert depths == sorted(depths, key=lambda d: (float(d[0]), float(d[1])))
+    assert "not JSON" in rows[1]["error"] and "not a JSON object" in rows[2]["error"]
+    assert "not a finite number: NaN" in rows[3]["error"] and "missing key: world" in rows[4]["error"]
+    assert "clash" in rows[5]["error"]
+    assert "pose-batch: 8 lines, 3 solved, 5 with errors" in out.stderr
+
+
+def test_generate_unknown_kind_fails_cleanly():
+    out = _run("generate", "--kind", "nonsense")
+    assert out.returncode != 0 and "invalid choice" in out.stderr
