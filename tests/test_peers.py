@@ -1,0 +1,102 @@
+"""Interop with float P3P solvers (the ``peers`` extra): OpenCV and PoseLib on exact scenes.
+
+On well-conditioned scenes every valid pose a peer returns (positive depths, bearing
+residual < 1e-9) must match one of ours to 1e-9, and ours must include the true pose.
+"""
+import random
+
+import numpy as np
+import pytest
+
+from p3p_classify.generator import generate
+from p3p_classify.geometry import scene
+from p3p_classify.pose import solve_scene
+
+cv2 = pytest.importorskip("cv2", reason="the peers extra (opencv-python-headless) is not installed")
+poselib = pytest.importorskip("poselib", reason="the peers extra (poselib) is not installed")
+
+TOL = 1e-9
+K = np.array([[800.0, 0, 320], [0, 800, 240], [0, 0, 1]])
+
+
+def _f(c: str) -> float:
+    num, _, den = c.partition("/")
+    return int(num) / int(den or 1)
+
+
+def _scenes(n=60, seed=7):
+    """Exact generic scenes, their float versions, our poses (float) and the true pose."""
+    rng = random.Random(seed)
+    out = []
+    while len(out) < n:
+        rec = generate("generic", rng)
+        res = solve_scene(scene(rec["world"][:3], rec["bearings"][:3]))
+        ours = [p.numpy() for p in res.poses]
+        # well-conditioned: physical poses well separated (no near-double solution)
+        if any(np.abs(a[1] - b[1]).max() < 1e-3 for i, a in enumerate(ours) for b in ours[i + 1:]):
+            continue
+        X = np.array([[_f(c) for c in P] for P in rec["world"][:3]])
+        x = np.array([[_f(c) for c in u] for u in rec["bearings"][:3]])
+        x /= np.linalg.norm(x, axis=1, keepdims=True)
+        out.append((X, x, ours, res.poses[rec["truth"]["true_index"]].numpy()))
+    return out
+
+
+SCENES = _scenes()
+
+
+def _valid(R, t, X, x) -> bool:
+    cam = X @ R.T + t
+    if np.any(np.einsum("ij,ij->i", cam, x) <= 0):
+        return False
+    cosang = np.einsum("ij,ij->i", cam / np.linalg.norm(cam, axis=1, keepdims=True), x)
+    return bool(np.all(np.arccos(np.clip(cosang, -1, 1)) < 1e-9) or np.all(1 - cosang < 5e-19))
+
+
+def _matches(R, t, ours) -> bool:
+    return any(np.abs(R - Ro).max() < TOL and np.abs(t - to).max() < TOL * max(1.0, np.abs(to).max())
+               for Ro, to in ours)
+
+
+def test_poselib_valid_poses_are_ours():
+    checked = 0
+    for X, x, ours, true in SCENES:
+        assert _matches(*true, ours)
+        for pose in poselib.p3p(list(x), list(X)):
+            R, t = np.asarray(pose.R), np.asarray(pose.t)
+            if _valid(R, t, X, x):
+                checked += 1
+                assert _matches(R, t, ours), "poselib returned a valid pose we do not have"
+    assert checked >= len(SCENES)
+
+
+@pytest.mark.parametrize("flag", ["SOLVEPNP_P3P", "SOLVEPNP_AP3P"])
+def test_opencv_valid_poses_are_ours(flag):
+    checked = 0
+    for X, x, ours, true in SCENES:
+        pix = (x / x[:, 2:]) @ K.T
+        n, rvecs, tvecs = cv2.solveP3P(X.reshape(3, 1, 3), np.ascontiguousarray(pix[:, :2]).reshape(3, 1, 2), K, None,
+                                       flags=getattr(cv2, flag))
+        for rvec, tvec in zip(rvecs, tvecs):
+            R, _ = cv2.Rodrigues(rvec)
+            t = tvec.ravel()
+            if _valid(R, t, X, x):
+                checked += 1
+                assert _matches(R, t, ours), f"{flag} returned a valid pose we do not have"
+    assert checked >= len(SCENES) // 2
+
+
+def test_our_rvec_agrees_with_cv2_rodrigues():
+    rec = generate("generic", random.Random(1))
+    res = solve_scene(scene(rec["world"], rec["bearings"]))
+    for pose in res.poses:
+        rvec, _ = pose.to_opencv()
+        R, _ = cv2.Rodrigues(rvec)
+        assert np.abs(R - pose.numpy()[0]).max() < 1e-12
+
+
+def test_to_poselib_gives_a_camera_pose():
+    rec = generate("generic", random.Random(2))
+    res = solve_scene(scene(rec["world"], rec["bearings"]))
+    cp = res.poses[0].to_poselib()
+    assert np.abs(np.asarray(cp.R) - res.poses[0].numpy()[0]).max() < 1e-12
