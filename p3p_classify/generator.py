@@ -204,7 +204,7 @@ def _approx_unit(m):
     u = [arb(c) / n for c in m]
     pole = -1 if u[2] >= 0 else 1
     den = 1 - pole * u[2]
-    return unit_from_stereo(_near_rational(u[0] / den, 12), _near_rational(u[1] / den, 12), pole)
+    return unit_from_stereo(_near_rational(u[0] / den, 3), _near_rational(u[1] / den, 3), pole)
 
 
 def _finish(kind, units, depths, rng, perturb=None, extra=None):

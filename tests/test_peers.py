@@ -49,8 +49,9 @@ def _valid(R, t, X, x) -> bool:
     cam = X @ R.T + t
     if np.any(np.einsum("ij,ij->i", cam, x) <= 0):
         return False
-    cosang = np.einsum("ij,ij->i", cam / np.linalg.norm(cam, axis=1, keepdims=True), x)
-    return bool(np.all(np.arccos(np.clip(cosang, -1, 1)) < 1e-9) or np.all(1 - cosang < 5e-19))
+    # the angle via atan2(|c x u|, c.u): arccos loses half the digits near 0
+    angle = np.arctan2(np.linalg.norm(np.cross(cam, x), axis=1), np.einsum("ij,ij->i", cam, x))
+    return bool(np.all(angle < 1e-9))
 
 
 def _matches(R, t, ours) -> bool:
