@@ -41,8 +41,9 @@ import random as _random
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from . import linalg as la
-from .geometry import GeometryError, rational_sqrt, scene, unit_from_stereo
-from .polynomials import full_polynomial
+from .algebraic import ball_to_decimal
+from .geometry import GeometryError, danger_cylinder_distance, rational_sqrt, scene, unit_from_stereo
+from .polynomials import condition_value, full_polynomial
 
 __all__ = ["generate", "cayley", "KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
 
@@ -242,8 +243,13 @@ def _finish(kind, units, depths, rng, perturb=None, extra=None):
                  "components": res.result.components, "infinite": res.infinite,
                  "solutions": [_exact_solution(pose.solution) for pose in res.poses],   # in pose order
                  "true_index": truth}
+    O = la.matvec(Rt, la.scale(-1, t))                  # camera centre in the world
+    dist = danger_cylinder_distance(*world[:3], O)
+    truth_rec["danger_cylinder_distance"] = ball_to_decimal(dist, 12)     # exactly "0" on the cylinder
     if perturb is not None:
         truth_rec["perturb"] = str(perturb)
+        if kind in STRATA:   # how far the perturbed parameters are from the stratum
+            truth_rec["stratum_values"] = {c: str(condition_value(c, sc.params)) for c in STRATA[kind][1]}
     if extra:
         truth_rec.update(extra)
     rec = {"kind": kind, "world": [[str(c) for c in P] for P in world],

@@ -38,7 +38,8 @@ from .decomposition import CONDITIONS
 from .numbers import InputError, to_rational
 from .polynomials import condition_value, full_polynomial
 
-__all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo", "DEFAULT_ANGLE_TOL"]
+__all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo", "DEFAULT_ANGLE_TOL",
+           "exact_vanishing", "squarefree_part", "circumcircle", "danger_cylinder_distance"]
 
 DEFAULT_ANGLE_TOL = fmpq(1, 10**30)   # radians, for rationalised bearings
 NAMES = "ABCD"
@@ -251,6 +252,32 @@ def exact_vanishing(bearing_products, norms2, a, b, names=CONDITIONS) -> list[st
         if all(v == 0 for v in buckets.values()):
             out.append(name)
     return out
+
+
+def circumcircle(A, B, C):
+    """(centre, radius^2, normal) of the circle through A, B, C, exactly (rational in, rational out)."""
+    n = la.cross(la.sub(B, A), la.sub(C, A))
+    # the centre X solves (B-A).X = (|B|^2-|A|^2)/2, (C-A).X = (|C|^2-|A|^2)/2, n.X = n.A
+    M = (la.sub(B, A), la.sub(C, A), n)
+    rhs = ((la.norm2(B) - la.norm2(A)) / 2, (la.norm2(C) - la.norm2(A)) / 2, la.dot(n, A))
+    centre = la.matvec(la.inverse(M), rhs)
+    return centre, la.norm2(la.sub(A, centre)), n
+
+
+def danger_cylinder_distance(A, B, C, O, prec: int = 128) -> arb:
+    """Signed distance from O to the danger cylinder of A, B, C, as a certified ball.
+
+    The cylinder has the circumcircle of A, B, C as its cross-section and its axis
+    perpendicular to their plane.  The sign is + outside and - inside; 0 means on it, and then
+    the true solution of ES is (at least) double.
+    """
+    centre, rho2, n = circumcircle(A, B, C)
+    w = la.sub(O, centre)
+    axis2 = la.norm2(w) - la.dot(w, n) ** 2 / la.norm2(n)      # squared distance to the axis
+    if axis2 == rho2:                                           # exactly on the cylinder
+        return arb(0)
+    with precision(prec):
+        return arb(axis2).sqrt() - arb(rho2).sqrt()
 
 
 def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_TOL) -> Scene:

@@ -48,15 +48,21 @@ def test_danger_cylinder_true_solution_is_double():
         rec = generate("danger-cylinder", random.Random(seed))
         sols = rec["truth"]["solutions"]
         assert sols[rec["truth"]["true_index"]]["multiplicity"] == 2
+        assert rec["truth"]["danger_cylinder_distance"] == "0"
+    generic = generate("generic", random.Random(0))["truth"]
+    assert generic["danger_cylinder_distance"] != "0"
+    assert all(s["multiplicity"] == 1 for s in generic["solutions"])
 
 
 def test_perturbed_family_moves_off_the_stratum():
     rec = generate("danger-cylinder", random.Random(3), perturb=fmpq(1, 10**6))
     assert rec["truth"]["perturb"] == "1/1000000"
+    assert 0 < abs(float(rec["truth"]["danger_cylinder_distance"])) < 1e-4
     assert all(s["multiplicity"] == 1 for s in rec["truth"]["solutions"])
     on = generate("K=0", random.Random(3))
     off = generate("K=0", random.Random(3), perturb=fmpq(1, 1000))
     assert on["truth"]["components"] == [8, 10] and off["truth"]["components"] == [1]
+    assert off["truth"]["stratum_values"]["K"] != "0"
 
 
 def test_unreachable_strata_are_explained():
