@@ -117,8 +117,8 @@ class Scene:
 
     ``bearings`` are the bearings the engine uses (rational; unit when ``rationalised``
     or when the input was unit), ``input_bearings`` what was given.  ``norms2`` are
-    the squared norms of ``bearings``; ``unit_scale[i]`` is the exact rational |f_i| when it is
-    rational, else None (then camera points are computed in certified ball arithmetic).
+    the squared norms of ``bearings``; :meth:`unit_bearing` is exact when |f_i| is rational and a
+    certified ball otherwise.  ``exact`` is False when the bearings had to be rationalised.
     """
     world: list
     bearings: list
