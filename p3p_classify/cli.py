@@ -115,8 +115,17 @@ def _cmd_batch(ns) -> int:
 
 
 def _cmd_derive(ns) -> int:
-    from .derivation import run_checks
-    ok, summary = run_checks(verbose=ns.verbose)
+    from .derivation import check_names, run_checks
+    if ns.list:
+        for name, doc in check_names():
+            print(f"{name:28s} {doc}")
+        return 0
+    only = [n for n in ns.only.split(",") if n.strip()] if ns.only else None
+    try:
+        ok, summary = run_checks(verbose=ns.verbose, only=only)
+    except KeyError as e:
+        print(f"error: {e.args[0]}", file=sys.stderr)
+        return 2
     print(summary)
     return 0 if ok else 1
 
@@ -138,9 +147,12 @@ def build_parser() -> argparse.ArgumentParser:
     bt.add_argument("--exact", action="store_true")
     bt.add_argument("--workers", type=int, default=1)
     bt.set_defaults(func=_cmd_batch)
-    d = sub.add_parser("derive", help="re-derive and check the decomposition table (sympy)")
-    d.add_argument("--check", action="store_true", required=True)
-    d.add_argument("-v", "--verbose", action="store_true")
+    d = sub.add_parser("derive", help="re-derive and check the decomposition table (exact proofs)")
+    dmode = d.add_mutually_exclusive_group(required=True)
+    dmode.add_argument("--check", action="store_true", help="run the checks; exit 0 only if all pass")
+    dmode.add_argument("--list", action="store_true", help="list the check names with one-line descriptions")
+    d.add_argument("--only", metavar="NAME[,NAME...]", help="with --check: run only these checks")
+    d.add_argument("-v", "--verbose", action="store_true", help="print every check, its time and its proof")
     d.set_defaults(func=_cmd_derive)
     from .cli_geometry import add_commands
     add_commands(sub)            # pose-batch, generate

@@ -1,24 +1,36 @@
-"""Re-derive and check the decomposition table from ES with sympy (build-and-check tool).
+"""Re-derive and check the decomposition table from ES (build-and-check tool).
 
 ``p3p-classify derive --check`` runs :func:`run_checks` and exits 0 only if every
-check passes.  Each check recomputes something from p1, p2 and compares it with
-the table, or proves an identity the case split relies on.  sympy is imported here
-only, never by :func:`p3p_classify.solve`.
+check passes; ``derive --list`` names the checks and ``derive --check --only NAME``
+runs one.  Each check recomputes something from p1, p2 and compares it with the
+table, or proves an identity the case split relies on.  The identities use sympy
+(resultant, factor, Groebner bases of the parameter ideals); the soundness of the
+sets uses exact pseudo-division in Z[p, q, r, a, b, x, y] with python-flint.
+sympy is imported here only, never by :func:`p3p_classify.solve`.
+
+Soundness of a set (``sound:TSn``) means: at every parameter point of its stratum,
+every (x, y) with f(x) = 0, g(x, y) = 0 and init_y(g)(x) != 0 solves p1 = p2 = 0
+(the initial is taken on the stratum, as the solver does).  See :func:`soundness`.
 """
 from __future__ import annotations
 
 import time
 
+import flint
 import sympy as sp
+from flint.utils.flint_exceptions import DomainError
 
 from .decomposition import FREE, PARAMETERS, POLYNOMIALS, TABLE, UNKNOWNS
 
-__all__ = ["run_checks", "table_polynomial", "soundness"]
+__all__ = ["CHECKS", "run_checks", "table_polynomial", "flint_polynomial", "soundness", "soundness_proof",
+           "prem", "check_names"]
 
 SYMS = sp.symbols(PARAMETERS + UNKNOWNS)
 p, q, r, a, b, x, y = SYMS
 P1 = (1 - a) * y**2 - a * x**2 - p * y + a * r * x * y + 1
 P2 = (1 - b) * x**2 - b * y**2 - q * x + b * r * x * y + 1
+_P1_TEXT = "(1 - a)*y**2 - a*x**2 - p*y + a*r*x*y + 1"   # ES itself, independent of the table
+_P2_TEXT = "(1 - b)*x**2 - b*y**2 - q*x + b*r*x*y + 1"
 
 
 def _namespace():
@@ -28,14 +40,16 @@ def _namespace():
     return ns
 
 
-_NS = None
+_NS: dict = {}
 
 
 def table_polynomial(name: str) -> sp.Expr:
-    global _NS
-    if _NS is None:
-        _NS = _namespace()
-    return _NS[name]
+    """A POLYNOMIALS entry as a sympy expression (re-evaluated whenever the table changes)."""
+    key = tuple(POLYNOMIALS.items())
+    if key not in _NS:
+        _NS.clear()
+        _NS[key] = _namespace()
+    return _NS[key][name]
 
 
 T = table_polynomial
@@ -45,161 +59,577 @@ def _zero(expr) -> bool:
     return sp.expand(expr) == 0
 
 
+# ---- exact polynomial arithmetic with python-flint (fmpz_mpoly) -----------------------------------
+#
+# Everything below is exact arithmetic in Z[p, q, r, a, b, x, y]; nothing is evaluated numerically.
+
+_VARS = PARAMETERS + UNKNOWNS
+_CTX = flint.fmpz_mpoly_ctx.get(_VARS, "lex")
+_GEN = dict(zip(_VARS, _CTX.gens()))
+_IX = {v: i for i, v in enumerate(_VARS)}
+_ELIMINATE = ("a", "b", "r", "p", "q")   # variables a stratum equation may be solved for
+_ZERO = _CTX.from_dict({})
+_FL_CACHE: dict = {}
+
+
+def flint_polynomial(name: str):
+    """A POLYNOMIALS entry (or a variable) as an fmpz_mpoly, evaluated from the table's text."""
+    key = tuple(POLYNOMIALS.items())   # re-evaluated whenever the table changes (tests mutate it)
+    ns = _FL_CACHE.get(key)
+    if ns is None:
+        ns = dict(_GEN)
+        for nm, text in POLYNOMIALS.items():
+            ns[nm] = eval(text, {"__builtins__": {}}, ns)  # noqa: S307 - project data
+        _FL_CACHE.clear()
+        _FL_CACHE[key] = ns
+    return ns[name]
+
+
+F = flint_polynomial
+
+
+def _coeffs(f, v: str) -> list:
+    """Coefficients of f as a polynomial in v (index = degree), each free of v."""
+    i = _IX[v]
+    groups: dict[int, dict] = {}
+    for mono, c in f.to_dict().items():
+        m = list(mono)
+        d, m[i] = m[i], 0
+        groups.setdefault(d, {})[tuple(m)] = c
+    if not groups:
+        return []
+    return [_CTX.from_dict(groups[d]) if d in groups else _ZERO for d in range(max(groups) + 1)]
+
+
+def _from_coeffs(cs: list, v: str):
+    t = _GEN[v]
+    return sum((c * t**i for i, c in enumerate(cs) if c != 0), _ZERO)
+
+
+def _deg(f, v: str) -> int:
+    return -1 if f == 0 else f.degrees()[_IX[v]]
+
+
+def prem(f, g, v: str):
+    """Pseudo-remainder of f by g in v: lc_v(g)^k f = A g + prem(f, g), deg_v prem < deg_v g."""
+    fc, gc = _coeffs(f, v), _coeffs(g, v)
+    dg, lc = len(gc) - 1, gc[-1]
+    while fc and len(fc) - 1 >= dg:
+        t, s = fc[-1], len(fc) - 1 - dg
+        fc = [lc * c for c in fc]
+        for j in range(dg + 1):
+            fc[s + j] -= t * gc[j]
+        while fc and fc[-1] == 0:
+            fc.pop()
+    return _from_coeffs(fc, v)
+
+
+def divides(d, f) -> bool:
+    """d | f exactly in Z[...] (hence in Q[...]: d is made primitive first)."""
+    if d == 0:
+        return f == 0
+    try:
+        _ = f / d.primitive()[1]
+    except DomainError:
+        return False
+    return True
+
+
+def _uncertified(h, nonzero: list):
+    """None if h vanishes nowhere on the stratum, else an irreducible factor of h not known to be nonzero.
+
+    h is known to be nonzero when each of its irreducible factors divides a polynomial that the stratum
+    declares nonzero (a constant is nonzero).
+    """
+    if h == 0:
+        return h
+    for fac, _ in h.factor()[1]:
+        if not fac.is_constant() and not any(n != 0 and divides(fac, n) for n in nonzero):
+            return fac
+    return None
+
+
+def _essential(z, nonzero):
+    """The product of the distinct irreducible factors of z not known to be nonzero (None if there are none).
+
+    On the stratum z = 0 holds exactly when this product vanishes.
+    """
+    if z.is_constant():
+        return None if z != 0 else z
+    prod = None
+    for fac, _ in z.factor()[1]:
+        if _uncertified(fac, nonzero) is not None:
+            prod = fac if prod is None else prod * fac
+    return prod
+
+
+class _Stratum:
+    """Zero conditions solved one variable at a time (a triangular set in the parameters).
+
+    Each elimination z(v) = c*v + c0 has an initial c that is nonzero on the stratum (proven from the
+    nonzero list reduced by the earlier eliminations).  At most one zero condition may remain; it is used
+    only by exact division, so it needs no initial (its factors known to be nonzero are dropped first).
+    reduce(F) = c1^k1 ... F modulo the eliminations: at every stratum point it is a nonzero multiple of F.
+    If two or more conditions remain, ``split_on`` is an initial that may vanish (the caller splits on it)
+    or None (the method does not apply).
+    """
+
+    def __init__(self, zeros: list, nonzero: list):
+        self.elims: list = []
+        self.empty = False
+        self.split_on = None
+        self.left: list = []
+        nonzero = list(nonzero)
+        pending = list(zeros)
+        progress = True
+        while progress and pending:
+            progress = False
+            for z in pending:
+                zr = self.reduce(z)
+                if zr == 0:                       # implied by the eliminations
+                    pending.remove(z)
+                    progress = True
+                    break
+                zr = _essential(zr, nonzero)
+                if zr is None:                    # z cannot vanish on the stratum: no stratum points
+                    self.empty = True
+                    return
+                for v in _ELIMINATE:
+                    if _deg(zr, v) == 1 and _uncertified(_coeffs(zr, v)[1], nonzero) is None:
+                        self.elims.append((zr, v))
+                        nonzero = [prem(n, zr, v) for n in nonzero]
+                        pending.remove(z)
+                        progress = True
+                        break
+                if progress:
+                    break
+        if any(n == 0 for n in nonzero):          # a nonzero condition vanishes on the whole stratum
+            self.empty = True
+            return
+        self.nonzero = nonzero
+        for z in pending:
+            z = _essential(self.reduce(z), nonzero)
+            if z is None:
+                self.empty = True
+                return
+            self.left.append(z)
+        if len(self.left) > 1:   # split on an initial that is not itself one of the remaining conditions
+            for z in self.left:
+                for v in _ELIMINATE:
+                    if _deg(z, v) == 1:
+                        phi = _uncertified(_coeffs(z, v)[1], nonzero)
+                        if phi is not None and not any(divides(w, phi) for w in self.left):
+                            self.split_on = phi
+                            return
+
+    def reduce(self, f):
+        for z, v in self.elims:
+            if _deg(f, v) > 0:
+                f = prem(f, z, v)
+        return f
+
+    def reduce_coefficients(self, f):
+        """reduce(f), then drop the (x, y)-terms whose coefficient the remaining condition divides."""
+        f = self.reduce(f)
+        if len(self.left) != 1:
+            return f
+        ix, iy = _IX["x"], _IX["y"]
+        groups: dict = {}
+        for mono, c in f.to_dict().items():
+            groups.setdefault((mono[ix], mono[iy]), {})[mono] = c
+        out = _ZERO
+        for terms in groups.values():
+            part = _CTX.from_dict(terms)
+            if not divides(self.left[0], part):
+                out += part
+        return out
+
+    def vanishes(self, f) -> bool | None:
+        """f reduced to 0 (True), not to 0 (False), or undecidable here (None: two conditions left)."""
+        f = self.reduce(f)
+        if not self.left:
+            return f == 0
+        if len(self.left) == 1:
+            return divides(self.left[0], f)
+        return None
+
+
+def _es():
+    ns = dict(_GEN)
+    return [eval(t, {"__builtins__": {}}, ns) for t in (_P1_TEXT, _P2_TEXT)]  # noqa: S307
+
+
+def _condition(name: str):
+    return _GEN[name] if name in _GEN else F(name)
+
+
+def _to_sympy(f):
+    return sp.sympify(str(f).replace("^", "**"), locals=dict(zip(PARAMETERS + UNKNOWNS, SYMS)))
+
+
 # ---- identities the case split rests on ------------------------------------------------------------
+
+def _at_x_equals_p_over_r(f, k: int):
+    """r^k f(p/r) for f of degree <= k in x (exact: the substitution, homogenised)."""
+    cs = _coeffs(f, "x")
+    assert len(cs) - 1 <= k
+    return sum((c * _GEN["p"]**i * _GEN["r"]**(k - i) for i, c in enumerate(cs)), _ZERO)
+
 
 def check_es():
     """The table's p1, p2 are ES."""
-    return _zero(T("p1") - P1) and _zero(T("p2") - P2)
+    P1f, P2f = _es()
+    return F("p1") == P1f and F("p2") == P2f
 
 
 def check_resultant():
     """R = Res_y(p1, p2), coefficient by coefficient (a0..a4)."""
-    return _zero(sp.resultant(P1, P2, y) - T("R"))
+    P1f, P2f = _es()
+    return P1f.resultant(P2f, "y") == F("R")
 
 
 def check_quartic_irreducible():
     """R is irreducible over Q(p, q, r, a, b) (as a polynomial over Z[p,q,r,a,b])."""
-    factors = sp.factor_list(T("R"))[1]
-    return len(factors) == 1 and factors[0][1] == 1
+    content, factors = F("R").factor()
+    return abs(int(content)) == 1 and len(factors) == 1 and factors[0][1] == 1 and _deg(F("R"), "x") == 4
 
 
 def check_linear_combination():
     """L = b p1 + (1-a) p2 is linear in y with initial b (r x - p)."""
-    return _zero(b * P1 + (1 - a) * P2 - T("L")) and sp.degree(T("L"), y) == 1
+    P1f, P2f = _es()
+    L = F("L")
+    return (L == _GEN["b"] * P1f + (1 - _GEN["a"]) * P2f and _deg(L, "y") == 1
+            and _coeffs(L, "y")[1] == _GEN["b"] * (_GEN["r"] * _GEN["x"] - _GEN["p"]))
 
 
 def check_bezout():
     """S (r x - p) + r^4 R = K^2 and Y1 = S L + b r^4 R y: Y1 lies in (p1, p2) and b0 = b K^2."""
-    return (_zero(T("S") * (r * x - p) + r**4 * T("R") - T("K") ** 2)
-            and _zero(T("Y1") - T("S") * T("L") - b * r**4 * T("R") * y)
-            and sp.degree(T("Y1"), y) == 1 and _zero(sp.Poly(T("Y1"), y).coeffs()[0] - T("b0")))
+    rr, bb = _GEN["r"], _GEN["b"]
+    Y1 = F("Y1")
+    return (F("S") * (rr * _GEN["x"] - _GEN["p"]) + rr**4 * F("R") == F("K") ** 2
+            and Y1 == F("S") * F("L") + bb * rr**4 * F("R") * _GEN["y"]
+            and _deg(Y1, "y") == 1 and _coeffs(Y1, "y")[1] == F("b0") == bb * F("K") ** 2)
 
 
 def check_main_branch_lemma():
     """Res_y(L, p2) = -b R: so on Zero(R, Y1) with b K^2 != 0, S != 0 forces L = 0, then p2 = 0, then p1 = 0."""
-    return _zero(sp.resultant(T("L"), P2, y) + b * T("R"))
+    return F("L").resultant(_es()[1], "y") == -_GEN["b"] * F("R")
 
 
 def check_k_line():
     """r^2 Q(p/r) = -K and r^4 R(p/r) = K^2: x = p/r solves L exactly when K = 0."""
-    return (_zero(sp.expand(r**2 * T("Q").subs(x, p / r)) + T("K"))
-            and _zero(sp.expand(r**4 * T("R").subs(x, p / r)) - T("K") ** 2))
+    return (_at_x_equals_p_over_r(F("Q"), 2) == -F("K")
+            and _at_x_equals_p_over_r(F("R"), 4) == F("K") ** 2)
 
 
 def check_r8():
-    """r^4 R = (r x - p)^2 R8 + K * (linear in x), and lc(R8) = r^2 a0."""
-    rem = sp.expand(r**4 * T("R") - (r * x - p) ** 2 * T("R8"))
-    lin = sp.Poly(rem, x)
-    return lin.degree() <= 1 and all(sp.rem(c, T("K"), a) == 0 for c in lin.all_coeffs())
+    """r^4 R = (r x - p)^2 R8 + K * (linear in x), and lc(R8) = r^2 a0 (exact division by K, python-flint)."""
+    rr, xx = _GEN["r"], _GEN["x"]
+    rem = rr**4 * F("R") - (rr * xx - _GEN["p"]) ** 2 * F("R8")
+    if not divides(F("K"), rem):
+        return False
+    lin = rem / F("K").primitive()[1]
+    return _deg(lin, "x") <= 1 and _deg(F("R8"), "x") == 2 and _coeffs(F("R8"), "x")[-1] == rr**2 * F("a0")
 
 
 def check_cubic():
-    """On a0 = 0 the quartic is parallel to the seed cubic a5..a8: all 2x2 minors vanish modulo a0."""
-    A = [T(f"a{i}") for i in range(1, 5)]
-    S = [T(f"a{i}") for i in range(5, 9)]
-    return all(sp.prem(sp.expand(A[i] * S[j] - A[j] * S[i]), T("a0"), a) == 0
-               for i in range(4) for j in range(i + 1, 4))
+    """On a0 = 0 the quartic is parallel to the seed cubic a5..a8: all 2x2 minors are divisible by a0."""
+    A = [F(f"a{i}") for i in range(1, 5)]
+    C = [F(f"a{i}") for i in range(5, 9)]
+    return all(divides(F("a0"), A[i] * C[j] - A[j] * C[i]) for i in range(4) for j in range(i + 1, 4))
 
 
 def check_b_zero():
     """b = 0: p2 = x^2 - q x + 1, independent of y."""
-    return _zero(P2.subs(b, 0) - (x**2 - q * x + 1))
+    P2f = _es()[1]
+    return P2f.subs({"b": 0}) == _GEN["x"] ** 2 - _GEN["q"] * _GEN["x"] + 1
 
 
 def check_curve_locus():
     """R = 0 identically with b != 0 forces the rays to be coplanar (b^2 G lies in the ideal of a0..a4)."""
-    G = sp.groebner([T(f"a{i}") for i in range(5)], a, b, p, q, r, order="lex")
-    return G.contains(sp.expand(b**2 * T("G")))
+    G = sp.groebner([_to_sympy(F(f"a{i}")) for i in range(5)], a, b, p, q, r, order="lex")
+    return G.contains(sp.expand(b**2 * _to_sympy(F("G"))))
 
 
 def check_gram():
     """det(Gram of the unit rays) = (4 - p^2 - q^2 - r^2 + p q r)/4 = -G/4; I0 = G + 3 is something else."""
     Gm = sp.Matrix([[1, r / 2, q / 2], [r / 2, 1, p / 2], [q / 2, p / 2, 1]])
-    return _zero(Gm.det() + T("G") / 4) and _zero(T("I0") - T("G") - 3)
+    return _zero(Gm.det() + _to_sympy(F("G")) / 4) and F("I0") == F("G") + 3
 
 
 # ---- every set is sound on its stratum ------------------------------------------------------------
+#
+# Three proof methods, all exact:
+#   chain      pseudo-divide p1, p2 by g (in y), then by f (in x), then reduce modulo the stratum (a triangular
+#              set in the parameters, see _Stratum): the result is 0.  Every initial used is proven nonzero on
+#              the stratum from its nonzero list; where an initial may vanish, the stratum is split on it.
+#   Y1 lemma   (main-branch rows, y-equation Y1 = b0 y + S Q): Y1 = S L + b r^4 R y, S (r x - p) + r^4 R = K^2,
+#              prem_y(p1, L) = (1-a) R, prem_y(p2, L) = -b R, with b0 = b K^2 nonzero on the stratum.
+#   L lemma    (rows with y-equation L): prem_y(p1, L) = (1-a) R, prem_y(p2, L) = -b R exactly, and R lies in
+#              the ideal of the x-polynomial and the stratum (R itself; r^4 R = (r x - p)^2 R8 + K lin; or the
+#              coefficients a0..a4 of R are the stratum), with init_y(L) not identically 0 on the stratum.
 
-def soundness(ts) -> bool:
-    """prem(p_i, TS) vanishes on the stratum (membership in the saturated stratum ideal).
+def _ideal_contains(gens, targets, nonzero) -> bool:
+    """Each target lies in (gens) : (prod nonzero)^oo (sympy Groebner basis; used on tiny ideals only)."""
+    t = sp.Symbol("t_sat")
+    ideal = [_to_sympy(g) for g in gens]
+    if nonzero:
+        ideal.append(1 - t * sp.Mul(*[_to_sympy(n) for n in nonzero]))
+    G = sp.groebner(ideal, t, x, y, a, b, r, q, p, order="grevlex")
+    return all(G.contains(sp.expand(_to_sympy(c))) for c in targets)
 
-    Sets with the main branch's y-equation Y1 are sound by check_bezout + check_main_branch_lemma
-    (their x-polynomial is R or, modulo a0, parallel to it: check_cubic); the rest by pseudo-division.
-    """
-    fx, gy = ts.chain
-    if gy == "Y1":
-        # b0 = b K^2 must not vanish on the stratum (b = 1 on TS19)
-        return "K" in ts.nonzero and ("b" in ts.nonzero or "bm1" in ts.zero) and fx in ("R", "cubic")
-    zeros = [T(c) if c not in PARAMETERS else SYMS[PARAMETERS.index(c)] for c in ts.zero]
-    nonzeros = [T(c) if c not in PARAMETERS else SYMS[PARAMETERS.index(c)] for c in ts.nonzero]
-    for P in (P1, P2):
-        rem = P
-        if gy != FREE:
-            g = T(gy)
-            if sp.degree(g, y) > 0:
-                rem = sp.prem(rem, g, y)
-        if fx != FREE:
-            rem = sp.prem(sp.expand(rem), T(fx), x) if sp.degree(T(fx), x) > 0 else rem
-        rem = sp.expand(rem)
-        if rem == 0:
-            continue
-        coeffs = sp.Poly(rem, x, y).coeffs()
-        subs = _linear_solution(zeros)
-        if subs is not None:  # the stratum is a graph over the other parameters: substitute
-            if all(sp.cancel(sp.sympify(c).subs(subs)) == 0 for c in coeffs):
-                continue
-            return False
-        t = sp.Symbol("t_sat")
-        ideal = zeros + [1 - t * sp.Mul(*nonzeros)] if nonzeros else zeros
-        if not ideal:
-            return False
-        G = sp.groebner(ideal, t, a, b, r, q, p, order="grevlex")
-        if not all(G.contains(sp.expand(c)) for c in coeffs):
-            return False
+
+_MAX_SPLITS = 6
+
+
+def _short(f, n: int = 60) -> str:
+    t = str(f)
+    return t if len(t) <= n else t[:n] + f"... ({len(f)} terms)"
+
+
+def _prove_chain(zeros: list, nonzero: list, f, g, log: list, depth: int = 0):
+    """True: proven; False: some pseudo-remainder is not 0 on the stratum; None: method does not apply."""
+    st = _Stratum(zeros, nonzero)
+    pad = "  " * (depth + 1)
+    if st.empty:
+        log.append(f"{pad}no stratum points (a condition that must vanish cannot)")
+        return True
+    nz = st.nonzero
+
+    def split(phi, why):
+        if depth >= _MAX_SPLITS:
+            log.append(f"{pad}gave up: too many case splits")
+            return None
+        log.append(f"{pad}split on {_short(phi)} ({why}):")
+        log.append(f"{pad}- case != 0:")
+        first = _prove_chain(zeros, nonzero + [phi], f, g, log, depth + 1)
+        if first is not True:
+            return first
+        log.append(f"{pad}- case = 0:")
+        return _prove_chain(zeros + [phi], nonzero, f, g, log, depth + 1)
+
+    if len(st.left) > 1:
+        if st.split_on is None:
+            log.append(f"{pad}gave up: {len(st.left)} stratum equations left, none solvable")
+            return None
+        return split(st.split_on, "initial of a stratum equation")
+    fr = None if f is None else st.reduce_coefficients(f)
+    if fr is not None and fr == 0:
+        fr = None                                      # f vanishes on the stratum: x is free
+    if fr is not None:
+        if _deg(fr, "x") <= 0:
+            bad = _uncertified(fr, nz)
+            if bad is None:
+                log.append(f"{pad}x-polynomial is a nonzero constant here: no solutions")
+                return True
+            return split(bad, "x-polynomial constant")
+        bad = _uncertified(_coeffs(fr, "x")[-1], nz)
+        if bad is not None:
+            return split(bad, "leading coefficient of the x-polynomial")
+    gr = None if g is None else st.reduce_coefficients(g)
+    if gr is not None:
+        if gr == 0:
+            return None
+        if _deg(gr, "y") == 0:
+            # no isolated points; a root x0 with g(x0) = 0 makes the whole line x = x0 a claimed curve:
+            # each y-coefficient of p1, p2 must lie in (stratum, f, g)
+            targets = [c for P in _es() for c in _coeffs(P, "y")]
+            gens = list(zeros) + st.left + [gr] + ([fr] if fr is not None else [])
+            ok = _ideal_contains(gens, targets, nz)
+            log.append(f"{pad}y-polynomial free of y here: p1, p2 lie in (stratum, f, g): {ok}")
+            return ok
+        init_x = [c for c in _coeffs(_coeffs(gr, "y")[-1], "x") if c != 0]
+        if all(_uncertified(c, nz) is not None for c in init_x):
+            return split(_uncertified(init_x[-1], nz), "init_y(g) may vanish identically in x")
+    for i, P in enumerate(_es(), 1):
+        rho = P
+        if gr is not None:
+            rho = prem(rho, gr, "y")
+        if fr is not None:
+            rho = prem(rho, fr, "x")
+        ok = st.vanishes(rho)
+        if not ok:
+            log.append(f"{pad}prem(p{i}) is not 0 on the stratum")
+            return ok
+    how = ", ".join(f"{v}" for _, v in st.elims) or "-"
+    log.append(f"{pad}prem(p1) = prem(p2) = 0 (parameters eliminated: {how}"
+               + (f"; exact division by {_short(st.left[0])}" if st.left else "") + ")")
     return True
 
 
-def _linear_solution(zeros):
-    """Solve the stratum equations for a and/or b when each is linear in one of them (else None)."""
-    subs = {}
-    for z in zeros:
-        z = sp.expand(sp.sympify(z).subs(subs))
-        for var in (a, b, r, p, q):
-            if var not in subs and sp.degree(z, var) == 1:
-                c1, c0 = sp.Poly(z, var).all_coeffs()
-                if not c1.free_symbols & {var}:
-                    subs[var] = sp.cancel(-c0 / c1)
-                    break
-        else:
-            return None
-    for k in list(subs):  # back-substitute so every value is in the free parameters
-        subs[k] = sp.cancel(sp.sympify(subs[k]).subs(subs))
-    return subs
+def _prem_by_l_is_r() -> bool:
+    """prem_y(p1, L) = (1-a) R and prem_y(p2, L) = -b R, exactly."""
+    P1f, P2f = _es()
+    L, R = F("L"), F("R")
+    return prem(P1f, L, "y") == (1 - _GEN["a"]) * R and prem(P2f, L, "y") == -_GEN["b"] * R
 
+
+def _prove_y1_lemma(ts, zeros, nonzero, log) -> bool:
+    st = _Stratum(zeros, nonzero)
+    if st.empty:
+        log.append("  stratum empty")
+        return True
+    Y1, L, R, S, K = F("Y1"), F("L"), F("R"), F("S"), F("K")
+    rr, bb = _GEN["r"], _GEN["b"]
+    steps = {
+        "Y1 = S L + b r^4 R y": Y1 == S * L + bb * rr**4 * R * _GEN["y"],
+        "S (r x - p) + r^4 R = K^2": S * (rr * _GEN["x"] - _GEN["p"]) + rr**4 * R == K**2,
+        "L = b p1 + (1-a) p2": L == bb * _es()[0] + (1 - _GEN["a"]) * _es()[1],
+        "prem_y(p_i, L) = (1-a) R, -b R": _prem_by_l_is_r(),
+        "init_y(Y1) = b K^2, nonzero on the stratum": (_coeffs(Y1, "y")[-1] == bb * K**2 and _deg(Y1, "y") == 1
+                                                        and _uncertified(st.reduce(bb * K**2), st.nonzero) is None),
+    }
+    fx = ts.chain[0]
+    if fx == "cubic":   # on a0 = 0 with a5 != 0: a5 R = a1 cubic + a0 (...), so roots of the cubic are roots of R
+        A = [F(f"a{i}") for i in range(1, 5)]
+        C = [F(f"a{i}") for i in range(5, 9)]
+        steps["cubic = a5 x^3 + a6 x^2 + a7 x + a8"] = F("cubic") == _from_coeffs(C[::-1], "x")
+        steps["a0 = 0 and a5 != 0 on the stratum"] = (st.vanishes(F("a0")) is True or "a0" in ts.zero) and \
+            _uncertified(st.reduce(F("a5")), st.nonzero) is None
+        steps["a_i a_{5+j} - a_j a_{5+i} divisible by a0"] = all(
+            divides(F("a0"), A[i] * C[j] - A[j] * C[i]) for i in range(4) for j in range(i + 1, 4))
+    elif fx != "R":
+        steps["x-polynomial is R or the cubic"] = False
+    for what, ok in steps.items():
+        log.append(f"  {'ok  ' if ok else 'FAIL'} {what}")
+    return all(steps.values())
+
+
+def _prove_l_lemma(ts, zeros, nonzero, log) -> bool:
+    st = _Stratum(zeros, nonzero)
+    if st.empty:
+        log.append("  stratum empty")
+        return True
+    L, R = F("L"), F("R")
+    steps = {"prem_y(p1, L) = (1-a) R, prem_y(p2, L) = -b R": _prem_by_l_is_r()}
+    fx = ts.chain[0]
+    if fx == "R":
+        steps["x-polynomial is R"] = True
+    elif fx == "R8":
+        K, rr = F("K"), _GEN["r"]
+        rem = rr**4 * R - (rr * _GEN["x"] - _GEN["p"]) ** 2 * F("R8")
+        steps["r^4 R - (r x - p)^2 R8 divisible by K"] = divides(K, rem)
+        steps["K = 0 on the stratum"] = "K" in ts.zero or st.vanishes(K) is True
+        steps["r != 0 on the stratum"] = _uncertified(st.reduce(rr), st.nonzero) is None
+    elif fx == FREE:   # R vanishes identically: each coefficient is a zero condition
+        steps["each x-coefficient of R vanishes on the stratum"] = all(
+            c in zeros or st.vanishes(c) is True for c in _coeffs(R, "x"))
+    else:
+        steps["x-polynomial is R, R8 or free"] = False
+    init_x = [c for c in _coeffs(st.reduce(_coeffs(L, "y")[-1]), "x") if c != 0]
+    if any(_uncertified(c, st.nonzero) is None for c in init_x):
+        steps["init_y(L) not identically 0 on the stratum"] = True
+    else:   # where every coefficient of init_y(L) vanishes: show there are no stratum points
+        steps["no stratum point with init_y(L) = 0 identically (Groebner)"] = _ideal_contains(
+            list(zeros) + init_x, [_CTX.from_dict({(0,) * len(_VARS): 1})], nonzero)
+    for what, ok in steps.items():
+        log.append(f"  {'ok  ' if ok else 'FAIL'} {what}")
+    return all(steps.values())
+
+
+def soundness_proof(ts) -> tuple[bool, list[str]]:
+    """Prove that Zero(TS/T) solves ES at every point of the set's stratum; returns (ok, proof log).
+
+    The pseudo-remainder chain is tried first.  Where it does not apply (two stratum equations that cannot
+    be solved for a variable with a nonzero initial, e.g. K = a0 = 0), the row's family lemma is used: the
+    Y1 lemma for y-equation Y1, the L lemma for y-equation L.  The stratum's ``unless`` carve-outs are not
+    used: soundness is proven on the larger stratum.
+    """
+    zeros = [_condition(c) for c in ts.zero]
+    nonzero = [_condition(c) for c in ts.nonzero]
+    fx, gy = ts.chain
+    f = None if fx == FREE else F(fx)
+    g = None if gy == FREE else F(gy)
+    log: list[str] = []
+    ok = _prove_chain(zeros, nonzero, f, g, log)
+    if ok is not None:
+        return ok, ["method: pseudo-remainder chain"] + log
+    log = [ln.strip() for ln in log if "gave up" in ln][:1]
+    log = [f"  (pseudo-remainder chain does not apply: {log[0]})"] if log else []
+    if gy == "Y1":
+        return _prove_y1_lemma(ts, zeros, nonzero, log), ["method: Y1 lemma"] + log
+    if gy == "L":
+        return _prove_l_lemma(ts, zeros, nonzero, log), ["method: L lemma"] + log
+    return False, ["no proof method applies"]
+
+
+def soundness(ts) -> bool:
+    """prem(p_i, TS) vanishes on the stratum, or the row's family lemma holds (see soundness_proof)."""
+    return soundness_proof(ts)[0]
+
+
+# ---- the registry ---------------------------------------------------------------------------------
 
 IDENTITIES = [check_es, check_resultant, check_quartic_irreducible, check_linear_combination, check_bezout,
               check_main_branch_lemma,
               check_k_line, check_r8, check_cubic, check_b_zero, check_curve_locus, check_gram]
 
 
-def run_checks(verbose: bool = False) -> tuple[bool, str]:
+def _sound_check(ts):
+    def check():
+        return soundness_proof(ts)[0]
+    check.__name__ = f"sound:{ts.name}"
+    where = " and ".join(filter(None, [" = ".join(ts.zero) + " = 0" if ts.zero else "",
+                                       ", ".join(ts.nonzero) + " != 0" if ts.nonzero else ""])) or "everywhere"
+    check.__doc__ = (f"{ts.name} (C{ts.component}, {ts.provenance}): Zero({{{', '.join(ts.chain)}}}) solves"
+                     f" p1 = p2 = 0 where {where} (exact pseudo-remainders, or the row family's lemma).")
+    check.row = ts
+    return check
+
+
+CHECKS = {c.__name__: c for c in IDENTITIES}
+CHECKS.update({f"sound:{ts.name}": _sound_check(ts) for ts in TABLE})
+
+
+def check_names() -> list[tuple[str, str]]:
+    """(name, one-line description) of every check, in run order."""
+    return [(n, c.__doc__.strip().splitlines()[0]) for n, c in CHECKS.items()]
+
+
+def _resolve(only) -> list[str]:
+    """Check names from ``only`` (exact names; 'TS8' or 'sound_TS8' for 'sound:TS8'; 'es' for 'check_es')."""
+    if not only:
+        return list(CHECKS)
+    names, unknown = [], []
+    for n in (s.strip() for s in only):
+        for cand in (n, f"check_{n}", f"sound:{n}", n.replace("sound_", "sound:", 1)):
+            if cand in CHECKS:
+                names.append(cand)
+                break
+        else:
+            if n:
+                unknown.append(n)
+    if unknown:
+        raise KeyError("unknown check(s): " + ", ".join(unknown) + " (see p3p-classify derive --list)")
+    return names
+
+
+def run_checks(verbose: bool = False, only=None) -> tuple[bool, str]:
+    """Run the checks (all, or the names in ``only``); returns (all passed, one-line summary).
+
+    Raises KeyError for a name in ``only`` that is not a check.
+    """
+    names = _resolve(only)
     t0 = time.time()
     failed = []
-    for check in IDENTITIES:
-        ok = check()
+    n_sets = sum(1 for nm in names if nm.startswith("sound:"))
+    for name in names:
+        check = CHECKS[name]
+        t1 = time.time()
+        if hasattr(check, "row"):
+            ok, log = soundness_proof(check.row)
+        else:
+            ok, log = check(), []
         if verbose:
-            print(f"{'ok  ' if ok else 'FAIL'} {check.__name__}: {check.__doc__.strip().splitlines()[0]}")
+            print(f"{'ok  ' if ok else 'FAIL'} {name} [{time.time() - t1:.2f} s]: "
+                  f"{check.__doc__.strip().splitlines()[0]}")
+            for line in log:
+                print("       " + line)
         if not ok:
-            failed.append(check.__name__)
-    for ts in TABLE:
-        ok = soundness(ts)
-        if verbose:
-            print(f"{'ok  ' if ok else 'FAIL'} sound {ts.name} (C{ts.component}, {ts.provenance})")
-        if not ok:
-            failed.append(f"sound:{ts.name}")
-    n = len(IDENTITIES) + len(TABLE)
+            failed.append(name)
+    n = len(names)
     summary = (f"derive --check: {n - len(failed)}/{n} checks passed "
-               f"({len(IDENTITIES)} identities, {len(TABLE)} sets sound) in {time.time() - t0:.1f} s")
+               f"({n - n_sets} identities, {n_sets} sets sound) in {time.time() - t0:.1f} s")
     if failed:
         summary += "; FAILED: " + ", ".join(failed)
     return not failed, summary
