@@ -3,9 +3,11 @@
 ``p3p-classify derive --check`` runs :func:`run_checks` and exits 0 only if every
 check passes; ``derive --list`` names the checks and ``derive --check --only NAME``
 runs one.  Each check recomputes something from p1, p2 and compares it with the
-table, or proves an identity the case split relies on.  The identities use sympy
-(resultant, factor, Groebner bases of the parameter ideals); the soundness of the
-sets uses exact pseudo-division in Z[p, q, r, a, b, x, y] with python-flint.
+table, or proves an identity the case split relies on.  All of it is exact polynomial
+arithmetic in Z[p, q, r, a, b, x, y] with python-flint (fmpz_mpoly: products,
+exact division, resultants, factorisation, and pseudo-division written out here);
+sympy is used only for Groebner bases of small ideals (check_curve_locus and the
+rare degenerate sub-cases of the soundness proofs) and for the Gram determinant.
 sympy is imported here only, never by :func:`p3p_classify.solve`.
 
 Soundness of a set (``sound:TSn``) means: at every parameter point of its stratum,
@@ -27,10 +29,10 @@ __all__ = ["CHECKS", "run_checks", "table_polynomial", "flint_polynomial", "soun
 
 SYMS = sp.symbols(PARAMETERS + UNKNOWNS)
 p, q, r, a, b, x, y = SYMS
-P1 = (1 - a) * y**2 - a * x**2 - p * y + a * r * x * y + 1
-P2 = (1 - b) * x**2 - b * y**2 - q * x + b * r * x * y + 1
 _P1_TEXT = "(1 - a)*y**2 - a*x**2 - p*y + a*r*x*y + 1"   # ES itself, independent of the table
 _P2_TEXT = "(1 - b)*x**2 - b*y**2 - q*x + b*r*x*y + 1"
+P1 = sp.sympify(_P1_TEXT, locals=dict(zip(PARAMETERS + UNKNOWNS, SYMS)))
+P2 = sp.sympify(_P2_TEXT, locals=dict(zip(PARAMETERS + UNKNOWNS, SYMS)))
 
 
 def _namespace():
