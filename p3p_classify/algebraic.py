@@ -17,11 +17,11 @@ and no other.  The ball comes from flint's certified root isolation
 from __future__ import annotations
 
 from contextlib import contextmanager
-from decimal import Decimal, localcontext
+from decimal import Context, Decimal
 from fractions import Fraction
 from functools import lru_cache
 
-from flint import acb, arb, ctx, fmpq, fmpq_poly, fmpz_poly
+from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_poly, fmpz_poly
 
 __all__ = ["AlgebraicNumber", "roots_of", "primitive", "factor_over_q", "precision", "eval_q", "ball_to_decimal",
            "arb_interval"]
@@ -87,27 +87,47 @@ def arb_interval(x: arb) -> tuple[fmpq, fmpq]:
     return mid - rad, mid + rad
 
 
+@lru_cache(maxsize=64)
+def _decimal_context(digits: int) -> Context:
+    return Context(prec=digits)
+
+
 def ball_to_decimal(x: arb, digits: int) -> str:
-    """Decimal string of the midpoint of a (tight) real ball, ``digits`` significant digits."""
-    lo, hi = arb_interval(x)
-    mid = (lo + hi) / 2
-    with localcontext() as c:
-        c.prec = digits
-        value = Decimal(int(mid.p)) / Decimal(int(mid.q))
+    """Decimal string of the midpoint of a (tight) real ball, ``digits`` significant digits.
+
+    The midpoint m * 2^e is exact; one correctly rounded Decimal division gives the digits.
+    """
+    m, e = x.mid().man_exp()
+    m, e = int(m), int(e)
+    c = _decimal_context(digits)
+    value = c.divide(Decimal(m), Decimal(1 << -e)) if e < 0 else c.divide(Decimal(m << e), _ONE)
     return format(value, "f") if abs(value.adjusted()) < 25 else str(value)
+
+
+_ONE = Decimal(1)
 
 
 class AlgebraicNumber:
     """A root of the irreducible primitive polynomial ``poly``, isolated by ``ball``."""
 
-    __slots__ = ("poly", "_ball", "_prec", "is_real", "rational")
+    __slots__ = ("_poly", "_ball", "_prec", "is_real", "_rational")
 
     def __init__(self, poly: fmpz_poly, ball: acb, prec: int):
-        self.poly = poly
+        self._poly = poly
         self._ball = ball
         self._prec = prec
         self.is_real = ball.imag.is_exact() and ball.imag == 0
-        self.rational = fmpq(-poly[0], poly[1]) if poly.degree() == 1 else None
+        self._rational = fmpq(-poly[0], poly[1]) if poly.degree() == 1 else None
+
+    @property
+    def poly(self) -> fmpz_poly:
+        """The minimal polynomial: irreducible, primitive, positive leading coefficient."""
+        return self._poly
+
+    @property
+    def rational(self):
+        """The value as an fmpq if it is rational, else None (decided exactly)."""
+        return self._rational
 
     @property
     def degree(self) -> int:
@@ -253,3 +273,348 @@ def select_root(polys, enclosure) -> AlgebraicNumber:
         prec *= 2
         if prec > 1 << 16:
             raise ArithmeticError("could not separate candidate roots")
+
+
+# ---- certified real roots of an integer quartic (the main branch's fast path) ----------------------
+#
+# Floats only propose: Ferrari's formulas (repaired by Aberth's iteration when needed) give
+# approximate roots, which are refined by Newton's method in ball arithmetic and then
+# *certified* by the interval Newton test: N(I) = m - f(m)/f'(I) inside the interior of I
+# proves that I holds exactly one root of f, and that it is simple.  The number of real roots
+# is decided exactly: sign(disc) = (-1)^(number of conjugate pairs) for a squarefree real
+# quartic, and for disc > 0 the classical P, D test (Rees 1922) tells four real roots from
+# none.  Whenever anything cannot be certified the caller falls back to the exact route
+# (factorisation over Q + ``complex_roots``).
+
+def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
+    """Discriminant of a x^4 + b x^3 + c x^2 + d x + e (exact integers), as (4 I^3 - J^2) / 27."""
+    i = 12 * a * e - 3 * b * d + c * c
+    j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
+    return (4 * i * i * i - j * j) // 27
+
+
+def real_root_count(a: int, b: int, c: int, d: int, e: int):
+    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided."""
+    disc = quartic_discriminant(a, b, c, d, e)
+    if disc == 0:
+        return None
+    if disc < 0:
+        return 2
+    P = 8 * a * c - 3 * b * b
+    D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
+    if P > 0 or D > 0:
+        return 0
+    if P < 0 and D < 0:
+        return 4
+    return None
+
+
+def _ferrari(b: float, c: float, d: float, e: float) -> list[complex]:
+    """Approximate roots of the monic quartic x^4 + b x^3 + c x^2 + d x + e (floats; uncertified)."""
+    s = b / 4
+    s2 = s * s
+    P = c - 6 * s2
+    Q = d - 2 * c * s + 8 * s2 * s
+    R = e - d * s + c * s2 - 3 * s2 * s2
+    # resolvent cubic m^3 + P m^2 + (P^2/4 - R) m - Q^2/8 = 0; any root m != 0 serves
+    B = P * P / 4 - R
+    p3 = B - P * P / 3
+    q3 = 2 * P * P * P / 27 - P * B / 3 - Q * Q / 8
+    w = complex(q3 * q3 / 4 + p3 * p3 * p3 / 27) ** 0.5
+    h = -q3 / 2
+    u = h + w if h * w.real >= 0 else h - w
+    if u == 0:
+        m = -P / 3
+    else:
+        S = u ** (1 / 3)
+        m = S - p3 / (3 * S) - P / 3
+        if abs(m) < 1e-8 * (abs(P) + abs(B) ** 0.5 + 1e-300):
+            m = S * _CUBE_ROOTS[1] - p3 / (3 * S * _CUBE_ROOTS[1]) - P / 3
+    if abs(m) < 1e-300:      # biquadratic: t^4 + P t^2 + R
+        r = complex(P * P - 4 * R) ** 0.5
+        t1, t2 = ((-P + r) / 2) ** 0.5, ((-P - r) / 2) ** 0.5
+        out = (t1, -t1, t2, -t2)
+    else:
+        sq = (2 * m) ** 0.5
+        half = P / 2 + m
+        corr = Q / (2 * sq)
+        d1 = (sq * sq - 4 * (half - corr)) ** 0.5   # t^2 + sq t + (P/2 + m - Q/(2 sq))
+        d2 = (sq * sq - 4 * (half + corr)) ** 0.5   # t^2 - sq t + (P/2 + m + Q/(2 sq))
+        out = ((-sq + d1) / 2, (-sq - d1) / 2, (sq + d2) / 2, (sq - d2) / 2)
+    return [t - s for t in out]
+
+
+_CUBE_ROOTS = (1, complex(-0.5, 3 ** 0.5 / 2), complex(-0.5, -(3 ** 0.5) / 2))
+
+
+def _polish(fl: tuple, z: complex, steps: int = 2) -> complex:
+    a, b, c, d, e = fl
+    for _ in range(steps):
+        g = ((4 * a * z + 3 * b) * z + 2 * c) * z + d
+        if g == 0:
+            break
+        z = z - ((((a * z + b) * z + c) * z + d) * z + e) / g
+    return z
+
+
+def _polish_real(fl: tuple, x: float, steps: int = 2) -> float:
+    a, b, c, d, e = fl
+    for _ in range(steps):
+        g = ((4 * a * x + 3 * b) * x + 2 * c) * x + d
+        if g == 0:
+            break
+        x = x - ((((a * x + b) * x + c) * x + d) * x + e) / g
+    return x
+
+
+def _aberth(fl: tuple, zs: list, iterations: int = 60) -> list:
+    """Aberth-Ehrlich iteration on all roots at once (floats; repairs poor or colliding seeds)."""
+    a, b, c, d, e = fl
+    # break the conjugate symmetry of the seeds (it would keep a pair off the real axis) and
+    # separate coincident ones
+    zs = [complex(z) * (1 + 1e-3 * (k + 1) * (1 + 2j)) + 1e-3 * (k + 1) * 1j for k, z in enumerate(zs)]
+    for _ in range(iterations):
+        moved = 0.0
+        new = []
+        for k, z in enumerate(zs):
+            f = (((a * z + b) * z + c) * z + d) * z + e
+            g = ((4 * a * z + 3 * b) * z + 2 * c) * z + d
+            if f == 0:
+                new.append(z)
+                continue
+            s = sum(1 / (z - w) for j, w in enumerate(zs) if j != k and z != w)
+            if g == 0:
+                step = 1e-3 * (1 + abs(z))
+            else:
+                ratio = f / g
+                step = ratio / (1 - ratio * s)
+            new.append(z - step)
+            moved = max(moved, abs(step) / (1 + abs(z)))
+        zs = new
+        if moved < 1e-15:
+            break
+    return zs
+
+
+class _Quartic:
+    """Ball polynomial and derivative of an integer polynomial, at one precision."""
+
+    __slots__ = ("prec", "lead", "f", "df", "margin")
+
+    def __init__(self, coeffs: tuple, prec: int):
+        cs = [arb(c) for c in reversed(coeffs)]
+        self.prec = prec
+        self.lead = cs[-1]
+        self.f = arb_poly(cs)
+        self.df = self.f.derivative()
+        self.margin = arb(2) ** (16 - prec)
+
+
+def _newton_certify(F: _Quartic, seed, min_steps: int = 1, max_steps: int = 12):
+    """(enclosure, isolating interval) of a simple real root near ``seed``, or None (ctx.prec = F.prec).
+
+    Newton steps on midpoints (one suffices from a float seed), then the interval Newton test
+    on I = m +- delta with delta a few times the last step plus a relative margin
+    2^(16 - prec); retried after further steps if it fails.  The isolating interval I holds
+    exactly one root; the enclosure N(I) (inside I) has about prec - 16 bits of relative accuracy.
+    """
+    f, df = F.f, F.df
+    m = arb(seed)
+    for k in range(max_steps):
+        fm = f(m)
+        step = fm / df(m)
+        if not step.is_finite():
+            return None
+        if k >= min_steps:
+            delta = (abs(step).upper() * 4 + abs(m).upper() * F.margin).upper()
+            interval = arb(m, delta)
+            deriv = df(interval)
+            if not deriv.contains(0):
+                newton = m - fm / deriv
+                if interval.contains_interior(newton):
+                    return newton, interval
+        m = (m - step).mid()
+    return None
+
+
+def certify_simple_real_root(coeffs: tuple, seed, prec: int):
+    """(enclosure, isolating interval) of a simple real root of sum coeffs[i] x^(n-i) near ``seed``, or None."""
+    old = ctx.prec
+    ctx.prec = prec
+    try:
+        return _newton_certify(_Quartic(coeffs, prec), seed)
+    finally:
+        ctx.prec = old
+
+
+def certified_real_roots(coeffs: tuple, prec: int = 160, with_poly: bool = False):
+    """The real roots of the squarefree integer quartic sum coeffs[i] x^(4-i), certified, ascending.
+
+    Returns a list of (enclosure, isolating interval) pairs -- each interval holds exactly
+    one root, the enclosures are pairwise disjoint and their number is the exact number of
+    real roots -- or None when the fast certification does not succeed (a multiple root,
+    clustered roots, overflow, ...): the caller then uses the exact route.  With
+    ``with_poly`` the ball polynomial (a ``_Quartic``) comes along: ``(roots, F)``.
+    """
+    old = ctx.prec
+    ctx.prec = prec
+    try:
+        F = _Quartic(coeffs, prec)
+        roots = _real_roots(coeffs, F)
+    finally:
+        ctx.prec = old
+    return (roots, F) if with_poly else roots
+
+
+def _real_roots(coeffs: tuple, F: "_Quartic"):
+    a, b, c, d, e = coeffs
+    if a == 0:
+        return None
+    want = real_root_count(a, b, c, d, e)
+    if want is None:
+        return None
+    if want == 0:
+        return []
+    try:
+        fl = (1.0, b / a, c / a, d / a, e / a)
+        approx = _ferrari(*fl[1:])
+    except (OverflowError, ZeroDivisionError, ValueError):
+        return None
+    out = _certify_seeds(F, fl, approx, want)
+    if out is None:          # poor seeds (widely spread or clustered roots): repair them once
+        try:
+            approx = _aberth(fl, [_polish(fl, z) for z in approx])
+        except (OverflowError, ZeroDivisionError, ValueError):
+            return None
+        out = _certify_seeds(F, fl, approx, want)
+    return out
+
+
+def _certify_seeds(F: _Quartic, fl, approx, want):
+    if want < 4:
+        approx = sorted(approx, key=lambda z: abs(z.imag) / (1 + abs(z.real)))[:want]
+    try:
+        seeds = sorted(_polish_real(fl, z.real) for z in approx)
+    except (OverflowError, ZeroDivisionError):
+        return None
+    if any(s != s or abs(s) == float("inf") for s in seeds):
+        return None
+    out = []
+    for s in seeds:
+        got = _newton_certify(F, s)
+        if got is None:
+            return None
+        if out and not out[-1][0] < got[0]:      # two seeds on the same root, or out of order
+            return None
+        out.append(got)
+    return out
+
+
+@lru_cache(maxsize=1024)
+def _factors_of(coeffs: tuple) -> tuple:
+    return tuple(f for f, _ in factor_over_q(fmpz_poly(list(reversed(coeffs)))))
+
+
+class CertifiedRoot(AlgebraicNumber):
+    """A simple real root of the squarefree integer polynomial ``coeffs`` (highest degree first).
+
+    Certified by interval Newton (:func:`certified_real_roots`).  The minimal polynomial
+    (factorisation over Q) is computed only when asked for; rationality is decided exactly
+    and cheaply: a rational root u/v in lowest terms has v | lead, so lead * x must be an
+    integer n, and then F(n / lead) = 0 is tested exactly.
+    """
+
+    __slots__ = ("_coeffs", "_interval", "_rational_known", "_lead")
+
+    def __init__(self, coeffs: tuple, enclosure: arb, interval: arb, prec: int, lead: arb | None = None):
+        self._coeffs = coeffs
+        self._interval = interval
+        self._ball = acb(enclosure)
+        self._prec = prec
+        self.is_real = True
+        self._poly = None
+        self._rational = None
+        self._rational_known = False
+        self._lead = lead           # coeffs[0] as a ball (exact), to save a conversion
+
+    @property
+    def poly(self) -> fmpz_poly:
+        if self._poly is None:
+            factors = _factors_of(self._coeffs)
+            if len(factors) == 1:
+                self._poly = factors[0]
+            else:
+                prec = self._prec
+                while True:
+                    x = self.ball(prec)
+                    with precision(prec):
+                        hits = [f for f in factors if f(x).contains(0)]
+                    if len(hits) == 1:
+                        self._poly = hits[0]
+                        break
+                    if not hits or prec > 1 << 16:
+                        raise ArithmeticError("certified root matches no factor")
+                    prec *= 2
+            if self._poly.degree() == 1 and not self._rational_known:
+                self._rational = fmpq(-self._poly[0], self._poly[1])
+                self._rational_known = True
+        return self._poly
+
+    @property
+    def rational(self):
+        if not self._rational_known:
+            self._rational = self._find_rational()
+            self._rational_known = True
+        return self._rational
+
+    def _find_rational(self):
+        lead = self._coeffs[0]
+        prec = self._prec
+        while True:
+            old = ctx.prec
+            ctx.prec = prec + 16
+            try:
+                la = self._lead if self._lead is not None else lead
+                t = self._ball.real * la if prec <= self._prec else self.real_ball(prec) * la
+                if not t.contains_integer():
+                    return None                # lead * x is not an integer: x is irrational
+                n = t.unique_fmpz()
+                if n is not None:
+                    n = int(n)
+                    total, lead_power = 0, 1   # lead^k * F(n / lead), exactly (homogeneous Horner)
+                    for c in self._coeffs:
+                        total = total * n + c * lead_power
+                        lead_power *= lead
+                    if total != 0:
+                        return None            # the only candidate is not a root: x is irrational
+                    cand = fmpq(n, lead)
+                    # a root of F; it is x iff it lies in x's isolating interval
+                    cb = arb(cand)
+                    if not cb.overlaps(self._interval):
+                        return None
+                    if self._interval.contains(cb):
+                        return cand
+                    lo, hi = arb_interval(self._interval)
+                    return cand if lo <= cand <= hi else None
+            finally:
+                ctx.prec = old
+            prec *= 2
+            if prec > 1 << 16:
+                raise ArithmeticError("could not decide rationality")
+
+    def ball(self, prec: int = BASE_PREC) -> acb:
+        if self._rational_known and self._rational is not None:
+            with precision(prec):
+                return acb(self._rational)
+        if prec > self._prec:
+            got = certify_simple_real_root(self._coeffs, self._ball.real.mid(), prec + 16)
+            if got is None or not self._interval.contains(got[0]):
+                # cannot happen for a simple root; use the exact isolation instead
+                return AlgebraicNumber(self.poly, self._ball, self._prec).ball(prec)
+            self._ball, self._prec = acb(got[0]), prec
+        return self._ball
+
+    def isolating_interval(self, prec: int = BASE_PREC) -> tuple[fmpq, fmpq]:
+        if self.rational is not None:
+            return self.rational, self.rational
+        return arb_interval(self.real_ball(max(prec, self._prec)))

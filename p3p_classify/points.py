@@ -12,7 +12,7 @@ from flint import acb, fmpq, fmpq_poly
 
 from .algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
 
-__all__ = ["Point", "in_y", "evaluate_in_y", "inverse_mod"]
+__all__ = ["Point", "CertifiedPoint", "in_y", "evaluate_in_y", "inverse_mod"]
 
 
 def in_y(mpoly) -> list[fmpq_poly]:
@@ -48,15 +48,25 @@ def inverse_mod(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
 class Point:
     """An exact solution (x, y) of ES."""
 
-    __slots__ = ("x", "phi", "y_of_x", "quadratic", "_y", "multiplicity", "sets")
+    __slots__ = ("x", "_phi", "_y_of_x", "quadratic", "_y", "multiplicity", "sets")
 
     def __init__(self, x: AlgebraicNumber, phi: fmpq_poly, y_of_x=None, quadratic=None, y=None, sets=()):
-        self.x, self.phi = x, phi
-        self.y_of_x = y_of_x          # h with y = h(x), reduced mod phi
+        self.x, self._phi = x, phi
+        self._y_of_x = y_of_x         # h with y = h(x), reduced mod phi
         self.quadratic = quadratic    # (c2, c1, c0) mod phi, y a root of c2 y^2 + c1 y + c0
         self._y = y                   # AlgebraicNumber for y (computed lazily from y_of_x)
         self.multiplicity = None
         self.sets = list(sets)
+
+    @property
+    def phi(self) -> fmpq_poly:
+        """The minimal polynomial of x (over Q)."""
+        return self._phi
+
+    @property
+    def y_of_x(self):
+        """h in Q[x] reduced mod phi with y = h(x), or None when y is a root of ``quadratic``."""
+        return self._y_of_x
 
     # -- values -------------------------------------------------------------------------
     @property
@@ -179,3 +189,119 @@ def _lin_digits(point: Point, n: int) -> str:
         prec *= 2
         if prec > 1 << 14:   # y = 0 exactly with x irrational: defer to the exact number
             return point.y.digits(n)
+
+
+class CertifiedPoint(Point):
+    """A real solution of the main branch TS1 found by the certified fast path.
+
+    x is a :class:`~p3p_classify.algebraic.CertifiedRoot` of the main quartic; on TS1,
+    y = -Q(x) / (b (r x - p)) exactly (``L = b p1 + (1 - a) p2`` is in the ideal of ES, and
+    b (r x - p) vanishes at no root of R because r^4 R(p/r) = K^2 != 0).  Balls of y come
+    from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x) mod phi) are
+    computed only when asked for.  ``physical`` is decided by the caller from certified balls.
+    """
+
+    __slots__ = ("_q", "_lin", "_yball", "_ykind", "physical", "siblings")
+
+    def __init__(self, x, qcoeffs: tuple, lin: tuple, yball, prec: int, sets=("TS1",)):
+        self.x, self._phi, self._y_of_x, self.quadratic, self._y = x, None, None, None, None
+        self.sets = list(sets)
+        self._q = qcoeffs        # (q2, q1, q0) fmpq: Q = q2 x^2 + q1 x + q0
+        self._lin = lin          # (l1, l0) fmpq: b (r x - p) = l1 x + l0
+        self._yball = (prec, yball)
+        self._ykind = None       # None: unknown, else ("rational", fmpq) or ("irrational",)
+        self.multiplicity = 1
+        self.physical = None
+        self.siblings = None     # every real solution of the instance (set by the solver)
+
+    def _eval_y(self, xb):
+        (q2, q1, q0), (l1, l0) = self._q, self._lin
+        return -((xb * q2 + q1) * xb + q0) / (xb * l1 + l0)
+
+    # -- exact forms, lazily --------------------------------------------------------------
+    @property
+    def phi(self) -> fmpq_poly:
+        if self._phi is None:
+            self._phi = fmpq_poly(self.x.poly)
+        return self._phi
+
+    @property
+    def y_of_x(self):
+        if self._y_of_x is None:
+            phi = self.phi
+            (q2, q1, q0), (l1, l0) = self._q, self._lin
+            num = fmpq_poly([-q0, -q1, -q2]) % phi
+            self._y_of_x = (num * inverse_mod(fmpq_poly([l0, l1]) % phi, phi)) % phi
+        return self._y_of_x
+
+    @property
+    def y(self) -> AlgebraicNumber:
+        if self._y is None:
+            rat = self.y_rational()
+            if rat is not None:
+                from .algebraic import primitive
+                self._y = AlgebraicNumber(primitive(fmpq_poly([-rat, 1])), acb(rat), BASE_PREC)
+            else:
+                self._y = image(self.y_of_x, self.x)
+        return self._y
+
+    def y_rational(self):
+        """y as an fmpq when rational, else None -- decided exactly.
+
+        x rational: y = -Q(x)/(b (r x - p)) in Q.  x irrational: if y were a rational y*, then
+        p1(., y*), p2(., y*) in Q[x] vanish at x, hence at its real conjugate x' != x (x has
+        degree 2 then), so (x', y*) would be another real solution with the same y.  So y is
+        irrational once its ball is disjoint from the y-balls of all other real solutions;
+        otherwise the exact forms decide.
+        """
+        if self._ykind is None:
+            xr = self.x.rational
+            if xr is not None:
+                (q2, q1, q0), (l1, l0) = self._q, self._lin
+                self._ykind = ("rational", -((q2 * xr + q1) * xr + q0) / (l1 * xr + l0))
+            else:
+                _, yb = self.balls(BASE_PREC)
+                others = self.siblings
+                if others is not None and all(not yb.overlaps(o.balls(BASE_PREC)[1]) for o in others if o is not self):
+                    self._ykind = ("irrational",)
+                else:
+                    h = self.y_of_x
+                    self._ykind = ("rational", h[0]) if h.degree() <= 0 else ("irrational",)
+        return self._ykind[1] if self._ykind[0] == "rational" else None
+
+    # -- values -------------------------------------------------------------------------
+    @property
+    def is_real(self) -> bool:
+        return True
+
+    def balls(self, prec: int = BASE_PREC):
+        have, yb = self._yball
+        if prec <= have:
+            return self.x.ball(have), yb
+        xb = self.x.ball(prec)
+        with precision(prec + 16):
+            yb = acb(self._eval_y(xb.real))
+        self._yball = (prec, yb)
+        return xb, yb
+
+    def same_as(self, other: "Point") -> bool:
+        return self is other or super().same_as(other)
+
+    def digits(self, n: int = 30) -> tuple[str, str]:
+        from .algebraic import ball_to_decimal
+        xs = self.x.digits(n)
+        rat = self.y_rational()
+        if rat is not None:
+            if rat == 0:
+                return xs, "0"
+            prec = int(n * 3.33) + 32
+            with precision(prec):
+                return xs, ball_to_decimal(acb(rat).real, n)
+        prec = int(n * 3.33) + 40
+        while True:
+            _, yb = self.balls(prec)
+            if yb.real.rel_accuracy_bits() > n * 3.33 + 8:
+                return xs, ball_to_decimal(yb.real, n)
+            prec *= 2
+            if prec > 1 << 16:
+                raise ArithmeticError("could not reach the requested accuracy")

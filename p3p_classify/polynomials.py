@@ -105,3 +105,123 @@ def condition_value(name: str, params) -> fmpq:
     if name in PARAMETERS:
         return params[PARAMETERS.index(name)]
     return compiled(name).value(params)
+
+
+# ---- fast exact evaluation of the parameter conditions ---------------------------------------------
+#
+# The table's parameter polynomials are compiled once into straight-line Python code over
+# integers: with a common denominator den of p, q, r, a, b and P = den * p etc., each name n
+# of syntactic degree d evaluates to the integer den^d * n(p, q, r, a, b).  Its sign and
+# zero-ness are those of n (den > 0), and n = value / den^d exactly.  Shared
+# subexpressions are computed once.  The same compiled code serves every point.
+
+class IntegerEvaluator:
+    """Straight-line integer code for a list of parameter-only names of the table.
+
+    ``evaluate(params)`` returns ``(den, values)`` with ``values[i] = den**degrees[i] * f_i(params)``.
+    """
+
+    def __init__(self, names: tuple, pad_to: dict | None = None):
+        import ast
+        self.names = tuple(names)
+        pad_to = dict(pad_to or {})
+        lines: list[str] = []
+        memo: dict[str, str] = {}
+        degree_of: dict[str, int] = {}
+        var_of: dict[str, str] = {}
+        dpowers: set[int] = set()
+
+        def temp(code: str) -> str:
+            if code not in memo:
+                memo[code] = f"t{len(memo)}"
+                lines.append(f"    {memo[code]} = {code}")
+            return memo[code]
+
+        def dpow(k: int) -> str:
+            dpowers.add(k)
+            return f"d{k}" if k > 1 else "den"
+
+        def pad(code: str, k: int) -> str:
+            return code if k == 0 else temp(f"{code}*{dpow(k)}")
+
+        def gen(node) -> tuple[str, int]:
+            if isinstance(node, ast.Expression):
+                return gen(node.body)
+            if isinstance(node, ast.Constant) and isinstance(node.value, int):
+                return str(node.value), 0
+            if isinstance(node, ast.Name):
+                if node.id in PARAMETERS:
+                    return f"V{PARAMETERS.index(node.id)}", 1
+                define(node.id)
+                return var_of[node.id], degree_of[node.id]
+            if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+                c, d = gen(node.operand)
+                return (temp(f"-{c}") if isinstance(node.op, ast.USub) else c), d
+            if isinstance(node, ast.BinOp):
+                if isinstance(node.op, ast.Pow):
+                    c, d = gen(node.left)
+                    n = node.right.value
+                    if not isinstance(n, int) or n < 0:
+                        raise ValueError("only non-negative integer powers")
+                    out = c
+                    for _ in range(n - 1):
+                        out = temp(f"{out}*{c}")
+                    return (out if n else "1"), d * n
+                (lc, ld), (rc, rd) = gen(node.left), gen(node.right)
+                if isinstance(node.op, ast.Mult):
+                    if lc == "1":
+                        return rc, rd
+                    return temp(f"{lc}*{rc}"), ld + rd
+                if isinstance(node.op, (ast.Add, ast.Sub)):
+                    d = max(ld, rd)
+                    sym = "+" if isinstance(node.op, ast.Add) else "-"
+                    return temp(f"{pad(lc, d - ld)} {sym} {pad(rc, d - rd)}"), d
+            raise ValueError(f"unsupported expression node {ast.dump(node)}")
+
+        def define(name: str):
+            if name in var_of:
+                return
+            if name in PARAMETERS:
+                var_of[name], degree_of[name] = f"V{PARAMETERS.index(name)}", 1
+                return
+            c, d = gen(ast.parse(POLYNOMIALS[name], mode="eval"))
+            var_of[name], degree_of[name] = c, d
+
+        for name in self.names:
+            define(name)
+        outs = []
+        for name in self.names:
+            d = degree_of[name]
+            target = pad_to.get(name, d)
+            if target < d:
+                raise ValueError(f"{name} has degree {d} > {target}")
+            outs.append(pad(var_of[name], target - d))
+            degree_of[name] = target
+        self.degrees = tuple(degree_of[n] for n in self.names)
+        head = ["def _evaluate(V0, V1, V2, V3, V4, den):"]
+        top = max(dpowers, default=1)
+        for k in range(2, top + 1):
+            head.append(f"    d{k} = d{k - 1}*den" if k > 2 else "    d2 = den*den")
+        body = head + lines + [f"    return ({', '.join(outs)},)"]
+        self.source = "\n".join(body)
+        ns: dict = {}
+        exec(compile(self.source, f"<compiled {len(self.names)} table conditions>", "exec"), ns)  # noqa: S102
+        self._evaluate = ns["_evaluate"]
+        self.index = {n: i for i, n in enumerate(self.names)}
+
+    def evaluate(self, params):
+        """(den, integer values) at a point (p, q, r, a, b) of fmpq."""
+        v0, v1, v2, v3, v4 = params
+        d0, d1, d2, d3, d4 = int(v0.q), int(v1.q), int(v2.q), int(v3.q), int(v4.q)
+        den = _lcm(d0, d1, d2, d3, d4)
+        return den, self._evaluate(int(v0.p) * (den // d0), int(v1.p) * (den // d1), int(v2.p) * (den // d2),
+                                   int(v3.p) * (den // d3), int(v4.p) * (den // d4), den)
+
+
+from math import lcm as _lcm  # noqa: E402
+
+
+@lru_cache(maxsize=None)
+def integer_evaluator(names: tuple, pad: tuple = ()) -> IntegerEvaluator:
+    """A cached :class:`IntegerEvaluator` (``pad``: pairs (name, degree) to homogenise to)."""
+    return IntegerEvaluator(names, dict(pad))

@@ -8,18 +8,20 @@
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from math import gcd
 
-from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from .algebraic import eval_q, factor_over_q, precision, roots_of, select_root
-from .classify import Classification, classify_point
-from .decomposition import FREE, PARAMETERS, TriangularSet
+from .algebraic import CertifiedRoot, certified_real_roots, eval_q, factor_over_q, precision, roots_of, select_root
+from .classify import QUARTIC, Classification, classify_point
+from .decomposition import FREE, PARAMETERS, TABLE, TriangularSet
 from .multiplicity import intersection_multiplicities
 from .numbers import to_rationals
 from .physical import realizability
-from .points import Point, in_y, inverse_mod
+from .points import CertifiedPoint, Point, in_y, inverse_mod
 from .polynomials import compiled
+
+TABLE_BY_NAME = {ts.name: ts for ts in TABLE}
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials"]
 
@@ -31,16 +33,38 @@ def es_polynomials(params):
     return compiled("p1").specialise(params), compiled("p2").specialise(params)
 
 
-@dataclass
 class SolveResult:
-    params: tuple
-    classification: Classification
-    points: list = field(default_factory=list)          # every distinct complex solution (isolated)
-    infinite: bool = False
-    curves: list = field(default_factory=list)          # irreducible common factors of p1, p2 (strings)
-    realizable: dict = field(default_factory=dict)
-    table1: list = field(default_factory=list)
-    warnings: list = field(default_factory=list)
+    """Everything :func:`solve` finds at one parameter point.
+
+    ``points`` holds every distinct complex solution (isolated); on the certified fast path
+    the non-real ones are computed exactly only when ``points`` is first read.
+    """
+
+    def __init__(self, params: tuple, classification: Classification, points=None, infinite: bool = False,
+                 real_points=None, n_complex=None, complete=None):
+        self.params = params
+        self.classification = classification
+        self._points = points               # every distinct complex solution, or None (lazy)
+        self._real = real_points            # the real ones, when known without the others
+        self._n_complex = n_complex
+        self._complete = complete           # callable: the non-real solutions, exactly
+        self.infinite = infinite
+        self.curves: list = []              # irreducible common factors of p1, p2 (strings)
+        self.realizable: dict = {}
+        self.table1: list = []
+        self.warnings: list = []
+        self._solutions = None
+
+    @property
+    def points(self) -> list:
+        if self._points is None:
+            extra = self._complete() if self._complete is not None else []
+            self._points = list(self._real) + extra
+        return self._points
+
+    @points.setter
+    def points(self, value):
+        self._points, self._real, self._solutions = list(value), None, None
 
     @property
     def components(self):
@@ -56,20 +80,27 @@ class SolveResult:
 
     @property
     def n_complex(self) -> int:
+        if self._points is None and self._n_complex is not None:
+            return self._n_complex
         return len(self.points)
 
     @property
     def real_solutions(self):
+        if self._real is not None:
+            return list(self._real)
         return [pt for pt in self.points if pt.is_real]
 
     @property
     def n_real(self) -> int:
-        return len(self.real_solutions)
+        return len(self._real) if self._real is not None else len(self.real_solutions)
 
     @property
     def solutions(self):
         """Physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
-        return sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)), key=_sort_key)
+        if self._solutions is None:
+            self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)),
+                                     key=_sort_key)
+        return list(self._solutions)
 
     def distances(self, pt: Point, digits: int = 30):
         """(X/c', Y/c', Z/c') as decimal strings: Z/c' = 1/sqrt(v), X = x Z, Y = y Z."""
@@ -82,6 +113,10 @@ class SolveResult:
         from .algebraic import ball_to_decimal
         return tuple(ball_to_decimal(v.real, digits) for v in vals)
 
+    def __repr__(self) -> str:
+        return (f"SolveResult(params={self.params}, components={self.components}, sets={self.triangular_sets}, "
+                f"n_complex={self.n_complex}, n_real={self.n_real}, infinite={self.infinite})")
+
 
 def _sort_key(pt: Point):
     xb, yb = pt.balls(128)
@@ -89,6 +124,9 @@ def _sort_key(pt: Point):
 
 
 def is_physical(pt: Point, params) -> bool:
+    known = getattr(pt, "physical", None)
+    if known is not None:
+        return known
     if not pt.is_real:
         return False
     r = params[2]
@@ -194,8 +232,8 @@ def _curves(params):
     return [str(f) for f, _ in factors]
 
 
-def solve_point(params: tuple, verify: bool = False) -> SolveResult:
-    cls = classify_point(params)
+def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
+    """The general route: every applying set, exact factorisation, exact multiplicities."""
     collected, infinite = [], False
     for ts in cls.triangular_sets:
         pts, curve = _solve_set(ts, params)
@@ -203,8 +241,6 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
         infinite |= curve
     points = _merge(collected)
     result = SolveResult(params, cls, points, infinite)
-    if not cls.sets:
-        raise AssertionError(f"no triangular set applies at {params}: the table is incomplete")
     if infinite:
         result.curves = _curves(params)
         P1, P2 = es_polynomials(params)
@@ -214,8 +250,91 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
         intersection_multiplicities(params, result.points)
+    return result
+
+
+# ---- the certified fast path for the main branch TS1 -------------------------------------------------
+#
+# On TS1 alone (b K a0 != 0 and no other set applies), the solutions are the roots x of the
+# quartic R (degree 4, a0 != 0) with y = -Q(x) / (b (r x - p)).  If R is squarefree (its
+# discriminant is a nonzero integer), ES has exactly 4 distinct solutions, each simple:
+# p2 has the constant y^2-coefficient -b != 0, so the order of a root x0 of R = Res_y(p1, p2)
+# is the sum of the intersection multiplicities over the solutions with x = x0, and here each
+# such fibre holds exactly one solution.  The real roots are certified by
+# :func:`~p3p_classify.algebraic.certified_real_roots`; physical signs by balls that exclude 0.
+# Anything undecided (a multiple root, a ball that meets 0, ...) returns None and the exact
+# route answers instead.
+
+FAST_PREC = 160
+
+
+def _main_branch_fast(params: tuple, cls: Classification):
+    ints, ix = cls.values.ints, _quartic_index()
+    coeffs = [ints[i] for i in ix]
+    g = gcd(*coeffs)
+    if g != 1:
+        coeffs = [c // g for c in coeffs]
+    coeffs = tuple(coeffs)
+    roots, F = certified_real_roots(coeffs, FAST_PREC, with_poly=True)
+    if roots is None:
+        return None
+    p, q, r, a, b = params
+    qc = (1 - a - b, q * (a - 1), 1 - a + b)
+    lin = (b * r, -b * p)
+    points = []
+    old = ctx.prec
+    ctx.prec = FAST_PREC
+    try:
+        q2, q1, q0 = arb(qc[0]), arb(qc[1]), arb(qc[2])
+        l1, l0 = arb(lin[0]), arb(lin[1])
+        ra = arb(r)
+        for enclosure, interval in roots:
+            den = enclosure * l1 + l0
+            y = -((enclosure * q2 + q1) * enclosure + q0) / den
+            v = (enclosure - ra * y) * enclosure + y * y
+            if den.contains(0) or y.contains(0) or v.contains(0):
+                return None     # sign undecided: let the exact route decide
+            pt = CertifiedPoint(CertifiedRoot(coeffs, enclosure, interval, FAST_PREC - 16, F.lead),
+                                qc, lin, acb(y), FAST_PREC - 16)
+            pt.physical = enclosure > 0 and y > 0 and v > 0
+            points.append(pt)
+    finally:
+        ctx.prec = old
+    for pt in points:
+        pt.siblings = points
+
+    def nonreal():
+        exact = [pt for pt in _solve_set(TABLE_BY_NAME["TS1"], params)[0] if not pt.is_real]
+        if len(exact) != 4 - len(points):
+            raise ArithmeticError(f"fast path and exact route disagree on the real roots at {params}")
+        for pt in exact:
+            pt.multiplicity = 1
+        return exact
+
+    return SolveResult(params, cls, None, False, real_points=points, n_complex=4, complete=nonreal)
+
+
+_QUARTIC_INDEX = None
+
+
+def _quartic_index():
+    global _QUARTIC_INDEX
+    if _QUARTIC_INDEX is None:
+        from .classify import condition_evaluator
+        ev = condition_evaluator()
+        _QUARTIC_INDEX = tuple(ev.index[n] for n in QUARTIC)
+    return _QUARTIC_INDEX
+
+
+def solve_point(params: tuple, verify: bool = False) -> SolveResult:
+    cls = classify_point(params)
+    if not cls.sets:
+        raise AssertionError(f"no triangular set applies at {params}: the table is incomplete")
+    result = _main_branch_fast(params, cls) if cls.sets == ["TS1"] else None
+    if result is None:
+        result = _solve_exact(params, cls)
     result.realizable = realizability(params)
-    result.table1 = _table1_check(cls, result.points)
+    result.table1 = _table1_check(cls, result)
     for row in result.table1:
         if row["exceeded"]:
             result.warnings.append(f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']}")
@@ -225,10 +344,13 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
     return result
 
 
-def _table1_check(cls: Classification, points) -> list[dict]:
+def _table1_check(cls: Classification, result: SolveResult) -> list[dict]:
     rows = []
     for ts in cls.triangular_sets:
-        count = sum(1 for pt in points if ts.name in pt.sets)
+        if result._points is None and cls.sets == [ts.name]:
+            count = result.n_complex          # every solution belongs to the only set
+        else:
+            count = sum(1 for pt in result.points if ts.name in pt.sets)
         rows.append({"set": ts.name, "component": ts.component, "count": count, "bound": ts.bound,
                      "exceeded": ts.bound is not None and count > ts.bound})
     return rows
