@@ -836,7 +836,7 @@ def _i0(rep):
 # ================================================================================================
 # 5. Exclusivity and coverage
 # ================================================================================================
-EXCLUSIVITY_WITNESS = ("1", "5/4", "1", "1", "7/9")   # realizable, K = 0 (data/physical_maxima.json, joint_TS8_TS11)
+EXCLUSIVITY_WITNESS = ("1", "5/4", "1", "1", "7/9")   # realizable, K = 0 (data/physical_maxima.json, combinations)
 
 
 @erratum("exclusivity", "the components are mutually incompatible",
@@ -858,7 +858,11 @@ def _exclusivity(rep):
              (res.components, by, res.realizable["realizable"]))
     rep.check("a realizable scene on K = 0 with 2 physical solutions from TS8 and 2 from TS11",
               res.realizable["realizable"] and by.get("TS8") == 2 and by.get("TS11") == 2 and len(res.solutions) == 4)
-    rep.summary = "not exclusive on K = 0"
+    c2 = classify(4, 3, "3/2", 0, 1)
+    rep.show("classify(4, 3, 3/2, 0, 1) (p r = 2 q, a = 0, b = 1): sets", c2.sets)
+    rep.check("the table's own TS3 and TS19 also overlap, on M and Z together (p r = 2 q, a = 0, b = 1; not realizable)",
+              c2.sets == ["TS3", "TS19"])
+    rep.summary = "not exclusive on K = 0 (and TS3, TS19 overlap where p r = 2 q, a = 0, b = 1)"
 
 
 def _added(rep, name, witness, generous_empty=True, curve=False):
@@ -1323,7 +1327,7 @@ class _Record:
 
     def __init__(self):
         self.sets: dict = {}
-        self.joint = {"max_total_physical": -1}
+        self.joint: dict = {}      # "TS8+TS11" -> maxima of the total physical count
         self.evaluated = self.realizable = self.errors = 0
 
     def add(self, params, origin):
@@ -1353,14 +1357,15 @@ class _Record:
                                        ("max_complex", "witness_complex", cplx, True)):
                 if ok and (val > s[key] or (val == s[key] and height < _height(s.get(wkey)))):
                     s[key], s[wkey] = val, wit      # keep the shortest witness among the maximal ones
-        if counts.get("TS8", 0) and counts.get("TS11", 0):
+        if len(counts) > 1:                     # several sets at once: total physical per combination
+            combo = self.joint.setdefault("+".join(res.triangular_sets), {})
             tot = len(res.solutions)
             for key, ok in (("max_total_physical", True), ("max_total_physical_realizable", real)):
                 wkey = "witness" + ("_realizable" if key.endswith("realizable") else "")
-                if ok and (tot > self.joint.get(key, -1)
-                           or (tot == self.joint.get(key) and height < _height(self.joint.get(wkey)))):
-                    self.joint[key] = tot
-                    self.joint[wkey] = dict(wit, by_set=counts)
+                if ok and (tot > combo.get(key, -1)
+                           or (tot == combo.get(key) and height < _height(combo.get(wkey)))):
+                    combo[key] = tot
+                    combo[wkey] = dict(wit, by_set=counts)
         return res, counts, real
 
 
@@ -1382,8 +1387,11 @@ def _run_family(job):
         out = rec.add(params, f"family {family!r}, seed {seed}, draw {i}")
         if out is None:
             continue
-        _, counts, real = out
-        for ts, k in counts.items():
+        res, counts, real = out
+        targets = dict(counts)
+        if len(counts) > 1:                       # also climb the total of a combination of sets
+            targets["+".join(res.triangular_sets)] = len(res.solutions)
+        for ts, k in targets.items():
             for flag in ((False, True) if real else (False,)):
                 if k > best.get((ts, flag), (-1, None))[0]:
                     best[(ts, flag)] = (k, free)
@@ -1400,9 +1408,13 @@ def _run_family(job):
             out = rec.add(params, f"family {family!r}, seed {seed}, climb {ts}{' realizable' if flag else ''} step {j}")
             if out is None:
                 continue
-            _, counts, _ = out
-            if ts in counts and counts[ts] >= cur[0]:
-                cur = (counts[ts], cand)
+            res, counts, _ = out
+            if "+" in ts:
+                got = len(res.solutions) if "+".join(res.triangular_sets) == ts else None
+            else:
+                got = counts.get(ts)
+            if got is not None and got >= cur[0]:
+                cur = (got, cand)
     return family, "biased family", rec
 
 
@@ -1457,12 +1469,12 @@ def physical_search(n_random: int = 6000, n_climb: int = 600, n_sampler: int = 2
                          ("max_complex", "witness_complex")):
                 if s[k] > m[k] or (s[k] == m[k] and w in s and _height(s[w]) < _height(m.get(w))):
                     m[k], m[w] = s[k], s[w]
-        for k in ("max_total_physical", "max_total_physical_realizable"):
-            w = "witness" + ("_realizable" if k.endswith("realizable") else "")
-            if rec.joint.get(k, -1) > joint.get(k, -1) or (
-                    k in rec.joint and rec.joint[k] == joint.get(k) and _height(rec.joint[w]) < _height(joint.get(w))):
-                joint[k] = rec.joint[k]
-                joint[w] = rec.joint[w]
+        for combo, c in rec.joint.items():
+            j = joint.setdefault(combo, {})
+            for k in ("max_total_physical", "max_total_physical_realizable"):
+                w = "witness" + ("_realizable" if k.endswith("realizable") else "")
+                if k in c and (c[k] > j.get(k, -1) or (c[k] == j[k] and _height(c[w]) < _height(j.get(w)))):
+                    j[k], j[w] = c[k], c[w]
     by_name = {ts.name: ts for ts in TABLE}
     out_sets = {}
     for ts in TABLE:
@@ -1481,7 +1493,7 @@ def physical_search(n_random: int = 6000, n_climb: int = 600, n_sampler: int = 2
         "elapsed_s": round(time.time() - t0, 1),
         "sources": sources,
         "sets": {k: out_sets[k] for k in by_name},
-        "joint_TS8_TS11": joint,
+        "combinations": {k: joint[k] for k in sorted(joint)},
     }
 
 
@@ -1494,6 +1506,14 @@ def check_witnesses(data: dict) -> list[str]:
     """Re-solve every stored witness; return the list of mismatches (empty when all reproduce)."""
     from .solve import solve
     problems = []
+    for combo, c in data.get("combinations", {}).items():
+        for key, wkey in (("max_total_physical", "witness"), ("max_total_physical_realizable", "witness_realizable")):
+            if wkey not in c:
+                continue
+            res = solve(*c[wkey]["params"])
+            by_set = {ts: sum(1 for pt in res.solutions if ts in pt.sets) for ts in res.triangular_sets}
+            if "+".join(res.triangular_sets) != combo or len(res.solutions) != c[key] or by_set != c[wkey]["by_set"]:
+                problems.append(f"{combo} {wkey}: stored {c[key]} {c[wkey]['by_set']}, got {len(res.solutions)} {by_set}")
     for name, s in data["sets"].items():
         for key, wkey, count_of in (("max_physical", "witness", "solutions"),
                                     ("max_physical_realizable", "witness_realizable", "solutions"),

@@ -47,12 +47,12 @@ def test_physical_maxima_witnesses_reproduce(maxima):
     assert errata.check_witnesses(maxima) == []
 
 
-def test_joint_witness_reproduces(maxima):
-    from p3p_classify.solve import solve
-    w = maxima["joint_TS8_TS11"]["witness_realizable"]
-    res = solve(*w["params"])
-    by_set = {ts: sum(1 for pt in res.solutions if ts in pt.sets) for ts in ("TS8", "TS11")}
-    assert res.realizable["realizable"] and by_set == {k: w["by_set"][k] for k in by_set}
+def test_combination_witnesses(maxima):
+    """Several sets at one point: K = 0 gives TS8 and TS11 together, with up to 4 physical solutions."""
+    combos = maxima["combinations"]
+    assert combos["TS8+TS11"]["max_total_physical_realizable"] == 4
+    assert combos["TS10+TS11"]["max_total_physical_realizable"] == 3
+    assert combos["TS8+TS11"]["witness_realizable"]["by_set"] == {"TS8": 2, "TS11": 2}
 
 
 # ---- the computations can fail ------------------------------------------------------------------
