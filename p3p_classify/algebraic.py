@@ -23,8 +23,8 @@ from functools import lru_cache
 
 from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_poly, fmpz_poly
 
-__all__ = ["AlgebraicNumber", "roots_of", "primitive", "factor_over_q", "precision", "eval_q", "ball_to_decimal",
-           "arb_interval"]
+__all__ = ["AlgebraicNumber", "CertifiedRoot", "roots_of", "primitive", "factor_over_q", "precision", "eval_q",
+           "ball_to_decimal", "rational_digits", "arb_interval", "certified_real_roots", "real_root_count"]
 
 BASE_PREC = 64
 
@@ -101,10 +101,21 @@ def ball_to_decimal(x: arb, digits: int) -> str:
     m, e = int(m), int(e)
     c = _decimal_context(digits)
     value = c.divide(Decimal(m), Decimal(1 << -e)) if e < 0 else c.divide(Decimal(m << e), _ONE)
-    return format(value, "f") if abs(value.adjusted()) < 25 else str(value)
+    return _format_decimal(value)
 
 
 _ONE = Decimal(1)
+
+
+def _format_decimal(value: Decimal) -> str:
+    return format(value, "f") if abs(value.adjusted()) < 25 else str(value)
+
+
+def rational_digits(q, digits: int) -> str:
+    """An exact rational rounded (half-even) to ``digits`` significant digits, formatted as
+    :func:`ball_to_decimal` formats (plain notation unless the exponent is large)."""
+    q = fmpq(q)
+    return _format_decimal(_decimal_context(digits).divide(Decimal(int(q.p)), Decimal(int(q.q))))
 
 
 class AlgebraicNumber:
@@ -170,9 +181,12 @@ class AlgebraicNumber:
         return arb_interval(self.real_ball(prec))
 
     def digits(self, n: int = 30) -> str:
-        """Decimal string with at least ``n`` correct significant digits (real part only if real)."""
-        if self.rational is not None and self.rational == 0:
-            return "0"
+        """Decimal string with at least ``n`` correct significant digits (real part only if real).
+
+        A rational value is rounded exactly (half-even) to ``n`` significant digits.
+        """
+        if self.rational is not None:
+            return rational_digits(self.rational, n)
         if not self.is_real:
             raise ValueError("digits() of a non-real number; use complex_digits()")
         prec = int(n * 3.33) + 32
@@ -420,9 +434,12 @@ def _newton_certify(F: _Quartic, seed, min_steps: int = 1, max_steps: int = 12):
     """
     f, df = F.f, F.df
     m = arb(seed)
+    d = None
     for k in range(max_steps):
         fm = f(m)
-        step = fm / df(m)
+        if k == 0 or k > min_steps:        # after the first step f'(m) hardly changes: reuse it
+            d = df(m)
+        step = fm / d
         if not step.is_finite():
             return None
         if k >= min_steps:
@@ -477,6 +494,15 @@ def _real_roots(coeffs: tuple, F: "_Quartic"):
         return []
     try:
         fl = (1.0, b / a, c / a, d / a, e / a)
+        seeds = _real_seeds(*fl[1:])
+    except (OverflowError, ZeroDivisionError, ValueError):
+        return None
+    out = None
+    if seeds is not None and len(seeds) == want:
+        out = _certify_seeds(F, fl, seeds, want)
+    if out is not None:
+        return out
+    try:                     # complex Ferrari, then Aberth's iteration for poor seeds
         approx = _ferrari(*fl[1:])
     except (OverflowError, ZeroDivisionError, ValueError):
         return None
@@ -490,11 +516,57 @@ def _real_roots(coeffs: tuple, F: "_Quartic"):
     return out
 
 
+def _real_seeds(b: float, c: float, d: float, e: float):
+    """Approximate real roots of x^4 + b x^3 + c x^2 + d x + e in real floats (uncertified), or None.
+
+    Ferrari with a positive root m of the resolvent cubic: the depressed quartic splits into
+    the real quadratics t^2 +- sqrt(2m) t + P/2 + m -+ Q / (2 sqrt(2m)).
+    """
+    s = b / 4
+    s2 = s * s
+    P = c - 6 * s2
+    Q = d - 2 * c * s + 8 * s2 * s
+    R = e - d * s + c * s2 - 3 * s2 * s2
+    if Q == 0:
+        return None
+    # resolvent m^3 + P m^2 + (P^2/4 - R) m - Q^2/8: negative at 0, so it has a root m > 0
+    B = P * P / 4 - R
+    p3 = B - P * P / 3
+    q3 = 2 * P * P * P / 27 - P * B / 3 - Q * Q / 8
+    disc = q3 * q3 / 4 + p3 * p3 * p3 / 27
+    if disc >= 0:
+        w = disc ** 0.5
+        m = _cbrt(-q3 / 2 + w) + _cbrt(-q3 / 2 - w) - P / 3
+    else:                     # three real roots: the largest is positive
+        rho = (-p3 / 3) ** 0.5
+        cos3 = max(-1.0, min(1.0, -q3 / (2 * rho ** 3)))
+        m = 2 * rho * _cos(_acos(cos3) / 3) - P / 3
+    if not m > 0:
+        return None
+    sq = (2 * m) ** 0.5
+    half = P / 2 + m
+    corr = Q / (2 * sq)
+    out = []
+    for sg, c0 in ((1, half - corr), (-1, half + corr)):
+        dd = sq * sq - 4 * c0                       # t^2 + sg sq t + c0
+        if dd >= 0:
+            r = dd ** 0.5
+            out += [(-sg * sq + r) / 2 - s, (-sg * sq - r) / 2 - s]
+    return out
+
+
+from math import acos as _acos, cbrt as _cbrt, cos as _cos  # noqa: E402
+
+
+def _realness(z: complex) -> float:
+    return abs(z.imag) / (1 + abs(z.real))
+
+
 def _certify_seeds(F: _Quartic, fl, approx, want):
-    if want < 4:
-        approx = sorted(approx, key=lambda z: abs(z.imag) / (1 + abs(z.real)))[:want]
+    if want < len(approx):
+        approx = sorted(approx, key=_realness)[:want]
     try:
-        seeds = sorted(_polish_real(fl, z.real) for z in approx)
+        seeds = sorted([_polish_real(fl, z.real, 1) for z in approx])
     except (OverflowError, ZeroDivisionError):
         return None
     if any(s != s or abs(s) == float("inf") for s in seeds):
@@ -580,18 +652,18 @@ class CertifiedRoot(AlgebraicNumber):
                     return None                # lead * x is not an integer: x is irrational
                 n = t.unique_fmpz()
                 if n is not None:
-                    n = int(n)
+                    ni = int(n)
                     total, lead_power = 0, 1   # lead^k * F(n / lead), exactly (homogeneous Horner)
                     for c in self._coeffs:
-                        total = total * n + c * lead_power
+                        total = total * ni + c * lead_power
                         lead_power *= lead
                     if total != 0:
                         return None            # the only candidate is not a root: x is irrational
-                    cand = fmpq(n, lead)
-                    # a root of F; it is x iff it lies in x's isolating interval
-                    cb = arb(cand)
+                    # n / lead is a root of F; it is x iff it lies in x's isolating interval
+                    cb = arb(n) / la
                     if not cb.overlaps(self._interval):
                         return None
+                    cand = fmpq(n, lead)
                     if self._interval.contains(cb):
                         return cand
                     lo, hi = arb_interval(self._interval)

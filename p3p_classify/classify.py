@@ -108,10 +108,13 @@ class Classification:
         return [by_name[n] for n in self.sets]
 
 
+_EMPTY = frozenset()
+
+
 def classify_point(params: tuple) -> Classification:
     ev = condition_evaluator()
     den, ints = ev.evaluate(params)
-    zero = frozenset(n for n, v in zip(ev.names, ints) if v == 0)
+    zero = _EMPTY if 0 not in ints else frozenset(n for n, v in zip(ev.names, ints) if v == 0)
     sets, components, vanishing, reasons = _decide(zero)
     return Classification(params, ConditionValues(den, ints, ev), list(sets), list(components), list(vanishing),
                           dict(reasons))

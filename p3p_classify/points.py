@@ -173,11 +173,11 @@ class Point:
 
 def _lin_digits(point: Point, n: int) -> str:
     """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
-    from .algebraic import ball_to_decimal
+    from .algebraic import ball_to_decimal, rational_digits
     if point.x.rational is not None:
-        v = point.y_of_x(point.x.rational)
-        if v == 0:
-            return "0"
+        return rational_digits(point.y_of_x(point.x.rational), n)
+    if point.y_of_x.degree() <= 0:          # y rational although x is not
+        return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
     prec = int(n * 3.33) + 40
     while True:
         _, yb = point.balls(prec)
@@ -260,9 +260,9 @@ class CertifiedPoint(Point):
                 (q2, q1, q0), (l1, l0) = self._q, self._lin
                 self._ykind = ("rational", -((q2 * xr + q1) * xr + q0) / (l1 * xr + l0))
             else:
-                _, yb = self.balls(BASE_PREC)
+                yb = self._yball[1]
                 others = self.siblings
-                if others is not None and all(not yb.overlaps(o.balls(BASE_PREC)[1]) for o in others if o is not self):
+                if others is not None and all(not yb.overlaps(o._yball[1]) for o in others if o is not self):
                     self._ykind = ("irrational",)
                 else:
                     h = self.y_of_x
@@ -288,20 +288,23 @@ class CertifiedPoint(Point):
         return self is other or super().same_as(other)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
-        from .algebraic import ball_to_decimal
-        xs = self.x.digits(n)
-        rat = self.y_rational()
-        if rat is not None:
-            if rat == 0:
-                return xs, "0"
-            prec = int(n * 3.33) + 32
-            with precision(prec):
-                return xs, ball_to_decimal(acb(rat).real, n)
-        prec = int(n * 3.33) + 40
+        from .algebraic import ball_to_decimal, rational_digits
+        x = self.x
+        xr = x.rational
+        need = n * 3.33 + 8
+        if xr is not None:
+            xs = rational_digits(xr, n)
+        else:
+            xb = x._ball.real
+            xs = ball_to_decimal(xb, n) if xb.rel_accuracy_bits() > need else x.digits(n)
+        yr = self.y_rational()
+        if yr is not None:
+            return xs, rational_digits(yr, n)
+        prec, yb = self._yball
         while True:
-            _, yb = self.balls(prec)
-            if yb.real.rel_accuracy_bits() > n * 3.33 + 8:
+            if yb.real.rel_accuracy_bits() > need:
                 return xs, ball_to_decimal(yb.real, n)
             prec *= 2
             if prec > 1 << 16:
                 raise ArithmeticError("could not reach the requested accuracy")
+            _, yb = self.balls(prec)

@@ -178,11 +178,54 @@ class IntegerEvaluator:
                     return temp(f"{pad(lc, d - ld)} {sym} {pad(rc, d - rd)}"), d
             raise ValueError(f"unsupported expression node {ast.dump(node)}")
 
+        names6 = ("V0", "V1", "V2", "V3", "V4", "den")
+
+        def power(v: str, k: int) -> str:
+            if k == 1:
+                return v
+            if v == "den":
+                return dpow(k)
+            return temp(f"{power(v, k - 1)}*{v}")
+
+        def times(c: str, factor: str) -> str:
+            if c == "1":
+                return factor
+            if c == "-1":
+                return temp(f"-{factor}")
+            return temp(f"{c}*{factor}")
+
+        def horner(terms: dict, free: tuple) -> str:
+            """Code for sum c * prod vars^e over homogenised exponent 6-tuples (multivariate Horner)."""
+            if not free or all(all(e[i] == 0 for i in free) for e in terms):
+                return str(sum(terms.values()))
+            v = max(free, key=lambda i: sum(1 for e in terms if e[i]))     # most used variable first
+            rest = tuple(i for i in free if i != v)
+            groups: dict[int, dict] = {}
+            for e, c in terms.items():
+                groups.setdefault(e[v], {})[e] = c
+            exps = sorted(groups, reverse=True)
+            acc = horner(groups[exps[0]], rest)
+            for hi, lo in zip(exps, exps[1:]):
+                part = horner(groups[lo], rest)
+                acc = temp(f"{times(acc, power(names6[v], hi - lo))} + {part}")
+            return times(acc, power(names6[v], exps[-1])) if exps[-1] else acc
+
+        def expanded(name: str) -> bool:
+            tree = ast.parse(POLYNOMIALS[name], mode="eval")
+            pure = all(n.id in PARAMETERS for n in ast.walk(tree) if isinstance(n, ast.Name))
+            return pure and "(" not in POLYNOMIALS[name]
+
         def define(name: str):
             if name in var_of:
                 return
             if name in PARAMETERS:
                 var_of[name], degree_of[name] = f"V{PARAMETERS.index(name)}", 1
+                return
+            if expanded(name):
+                poly = full_polynomial(name)
+                deg = max(sum(e[:5]) for e in poly.to_dict())
+                terms = {tuple(e[:5]) + (deg - sum(e[:5]),): int(c) for e, c in poly.to_dict().items()}
+                var_of[name], degree_of[name] = horner(terms, tuple(range(6))), deg
                 return
             c, d = gen(ast.parse(POLYNOMIALS[name], mode="eval"))
             var_of[name], degree_of[name] = c, d

@@ -12,8 +12,8 @@ from math import gcd
 
 from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from .algebraic import CertifiedRoot, certified_real_roots, eval_q, factor_over_q, precision, roots_of, select_root
-from .classify import QUARTIC, Classification, classify_point
+from .algebraic import CertifiedRoot, _Quartic, _real_roots, eval_q, factor_over_q, precision, roots_of, select_root
+from .classify import QUARTIC, Classification, ConditionValues, classify_point
 from .decomposition import FREE, PARAMETERS, TABLE, TriangularSet
 from .multiplicity import intersection_multiplicities
 from .numbers import to_rationals
@@ -54,6 +54,7 @@ class SolveResult:
         self.table1: list = []
         self.warnings: list = []
         self._solutions = None
+        self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
     def points(self) -> list:
@@ -98,8 +99,12 @@ class SolveResult:
     def solutions(self):
         """Physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
         if self._solutions is None:
-            self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)),
-                                     key=_sort_key)
+            if self._real is not None and self._sorted:
+                # certified fast path: real roots come with disjoint enclosures in ascending x
+                self._solutions = [pt for pt in self._real if pt.physical]
+            else:
+                self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)),
+                                         key=_sort_key)
         return list(self._solutions)
 
     def distances(self, pt: Point, digits: int = 30):
@@ -275,28 +280,39 @@ def _main_branch_fast(params: tuple, cls: Classification):
     if g != 1:
         coeffs = [c // g for c in coeffs]
     coeffs = tuple(coeffs)
-    roots, F = certified_real_roots(coeffs, FAST_PREC, with_poly=True)
-    if roots is None:
-        return None
-    p, q, r, a, b = params
-    qc = (1 - a - b, q * (a - 1), 1 - a + b)
-    lin = (b * r, -b * p)
-    points = []
     old = ctx.prec
     ctx.prec = FAST_PREC
     try:
+        F = _Quartic(coeffs, FAST_PREC)
+        roots = _real_roots(coeffs, F)
+        if roots is None:
+            return None
+        p, q, r, a, b = params
+        qc = (1 - a - b, q * (a - 1), 1 - a + b)
+        lin = (b * r, -b * p)
+        points = []
         q2, q1, q0 = arb(qc[0]), arb(qc[1]), arb(qc[2])
         l1, l0 = arb(lin[0]), arb(lin[1])
         ra = arb(r)
         for enclosure, interval in roots:
             den = enclosure * l1 + l0
             y = -((enclosure * q2 + q1) * enclosure + q0) / den
-            v = (enclosure - ra * y) * enclosure + y * y
-            if den.contains(0) or y.contains(0) or v.contains(0):
-                return None     # sign undecided: let the exact route decide
+            # physical: x > 0, y > 0, v = x^2 + y^2 - r x y > 0, each sign certified by its ball
+            if enclosure < 0:
+                physical = False
+            elif enclosure > 0 and not den.contains(0) and not y.contains(0):
+                if y < 0:
+                    physical = False
+                else:
+                    v = (enclosure - ra * y) * enclosure + y * y
+                    if v.contains(0):
+                        return None
+                    physical = v > 0
+            else:
+                return None     # a sign is undecided at this precision: let the exact route decide
             pt = CertifiedPoint(CertifiedRoot(coeffs, enclosure, interval, FAST_PREC - 16, F.lead),
                                 qc, lin, acb(y), FAST_PREC - 16)
-            pt.physical = enclosure > 0 and y > 0 and v > 0
+            pt.physical = physical
             points.append(pt)
     finally:
         ctx.prec = old
@@ -311,7 +327,9 @@ def _main_branch_fast(params: tuple, cls: Classification):
             pt.multiplicity = 1
         return exact
 
-    return SolveResult(params, cls, None, False, real_points=points, n_complex=4, complete=nonreal)
+    result = SolveResult(params, cls, None, False, real_points=points, n_complex=4, complete=nonreal)
+    result._sorted = True
+    return result
 
 
 _QUARTIC_INDEX = None
@@ -333,7 +351,7 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
     result = _main_branch_fast(params, cls) if cls.sets == ["TS1"] else None
     if result is None:
         result = _solve_exact(params, cls)
-    result.realizable = realizability(params)
+    result.realizable = _realizability(params, cls.values)
     result.table1 = _table1_check(cls, result)
     for row in result.table1:
         if row["exceeded"]:
@@ -344,9 +362,43 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
     return result
 
 
+def _realizability(params, values) -> dict:
+    """:func:`p3p_classify.physical.realizability`, reusing the classifier's exact G and I0.
+
+    Same keys, same values (tests check it against physical.realizability); only faster.
+    """
+    if not isinstance(values, ConditionValues):
+        return realizability(params)
+    # everything scaled by powers of the common denominator d > 0: P = d p, ..., G3 = d^3 G
+    d = values.den
+    P, Q, R, A, B = (values.integer(n) for n in PARAMETERS)
+    G, I0 = values.integer("G"), values.integer("I0")
+    sides = A > 0 and B > 0
+    cos_ok = -2 * d < P < 2 * d and -2 * d < Q < 2 * d and -2 * d < R < 2 * d
+    gram_ok = G <= 0                                      # 4 det(Gram) = -G >= 0
+    tri = sides and 2 * (A * B + (A + B) * d) - A * A - B * B - d * d > 0
+    rep = {
+        "angles_in_open_interval": cos_ok,
+        "gram_determinant_nonnegative": gram_ok,
+        "coplanar_rays": G == 0,
+        "sides_positive": sides,
+        "triangle_inequalities": tri,
+        "angle_conditions": cos_ok and gram_ok,
+        "seed_I0_nonzero": I0 != 0,
+    }
+    rep["realizable"] = cos_ok and gram_ok and tri
+    rep["failed"] = [k for k in _REALIZABILITY_FAILED if not rep[k]]
+    return rep
+
+
+_REALIZABILITY_FAILED = ("angles_in_open_interval", "gram_determinant_nonnegative", "sides_positive",
+                         "triangle_inequalities", "seed_I0_nonzero")
+
+
 def _table1_check(cls: Classification, result: SolveResult) -> list[dict]:
     rows = []
-    for ts in cls.triangular_sets:
+    for name in cls.sets:
+        ts = TABLE_BY_NAME[name]
         if result._points is None and cls.sets == [ts.name]:
             count = result.n_complex          # every solution belongs to the only set
         else:
