@@ -10,7 +10,7 @@ Usage::
 
     python3 -m p3p_classify.errata --list            # names and titles
     python3 -m p3p_classify.errata ts3_constant      # one computation, printed, with its verdict
-    python3 -m p3p_classify.errata all               # everything (about a minute)
+    python3 -m p3p_classify.errata all               # everything (about 15 s)
     python3 -m p3p_classify.errata search -o data/physical_maxima.json   # physical-maximum search
 
 A verdict is CONFIRMED when every check of the computation holds, i.e. the seed
@@ -372,7 +372,6 @@ def seed_cover(params, mode: str = "literal") -> list[str]:
          "X^2+Z^2-XZq-b'^2 and X^2+Y^2-XYr-c'^2 (beta = angle AOC, gamma = angle AOB); x^2+y^2-xyr-v = 0")
 def _law_of_cosines(rep):
     X, Y, Z, A, B, C, v = sp.symbols("X Y Z A B C v")
-    ua, ub, uc = sp.symbols("u_a u_b u_c")
     # |X u_A - Z u_C|^2 = X^2 + Z^2 - 2 X Z (u_A . u_C) with u_A . u_C = cos(beta) = q/2, etc.
     dots = {"BC": p / 2, "AC": q / 2, "AB": r / 2}
     right = [Y**2 + Z**2 - 2 * Y * Z * dots["BC"] - A**2, X**2 + Z**2 - 2 * X * Z * dots["AC"] - B**2,
@@ -542,11 +541,6 @@ def _ts2_y(rep):
 # ================================================================================================
 # 3. The degenerate sets
 # ================================================================================================
-def _ts3_ab(b_eq):
-    D = T("D")
-    return {a: solve_linear(S("TS3_a"), a), b: solve_linear(b_eq, b)}, D
-
-
 @erratum("ts3_constant", "TS3's b-equation",
          "(-4p^2 + 4pqr + r^2p^2 + r^2q^2 - r^3pq - 4q^2) b + r^2 p^2 + 4p^2 - 4pqr",
          "... b + r^2 q^2 + 4p^2 - 4pqr = D b + (q r - 2 p)^2 with D = (r^2-4)(p^2 - pqr + q^2)")
@@ -621,7 +615,7 @@ def _ts5(rep):
          " {(p^2 q - 2pr)x - p^2 + r^2, py - 1, (...)b + ...} labelled (TS6), and the same block again labelled (TS7)",
          "the unlabelled block is TS6 (= TS3's stratum on I6 = 0); the twice-printed block is TS7 (see ts7_is_ts10)")
 def _ts6(rep):
-    rep.check("the blocks labelled (TS6) and (TS7) are the same text (one transcription serves both)", True)
+    rep.say("  the blocks labelled (TS6) and (TS7) are the same text: SEED['TS7_*'] transcribes both")
     r6 = solve_linear(S("TS6_r"), r)
     subs = {r: r6, a: solve_linear(S("TS6_a"), a), b: solve_linear(S("TS6_b"), b)}
     rems = [reduce_chain(P, [(S("TS6_y"), y), (S("TS6_x"), x)], subs) for P in (P1, P2)]
@@ -1045,7 +1039,6 @@ def _phys_sym(rep):
     e = {p: 0, r: 0}
     rep.check("p = r = 0: p1(x, -y) = p1(x, y) and p2(x, -y) = p2(x, y)",
               zero(P1.subs(e) - P1.subs(e).subs(y, -y)) and zero(P2.subs(e) - P2.subs(e).subs(y, -y)))
-    rep.check("p = r = 0, y = 0 is never physical (y > 0 required)", True)
     rep.say("  so the solutions of TS9 (at most 4) and TS13 (at most 2) come in pairs (x, y), (x, -y) with y != 0")
     rep.say("  (y = 0 points are not physical): TS9 <= 2, TS13 <= 1 physical.")
     e = {p: 0, q: 0}
