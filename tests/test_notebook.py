@@ -1,6 +1,6 @@
 """notebooks/01_decomposition.ipynb executes top to bottom; its cells assert what they derive.
 
-(tests/test_notebooks.py executes every notebook as a smoke test; this one also checks that the
+(tests/test_notebooks.py executes the other notebooks; this one also checks that the
 walkthrough still shows what docs/errata.md cites: the corrected TS3 and the added TS13.)
 """
 import time
