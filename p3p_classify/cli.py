@@ -81,6 +81,33 @@ def _cmd_solve(ns) -> int:
     return 0
 
 
+def _solve_chunk(args):
+    """Worker: a chunk of lines -> their output lines (JSON text) and error flags, in order."""
+    lines, digits, exact = args
+    out = []
+    for ln in lines:
+        d = _solve_line((ln, digits, exact))
+        out.append((json.dumps(d), d.get("error") is not None))
+    return out
+
+
+def _chunks(lines, size):
+    for i in range(0, len(lines), size):
+        yield lines[i:i + size]
+
+
+def _pool(workers: int):
+    """A process pool whose workers start from this (warm) process when the platform allows."""
+    import multiprocessing as mp
+    from .solve import solve_point
+    solve_point(tuple(to_rational(v) for v in ("1/3", "2/5", "-1/7", "6/5", "3/4")))   # compile and cache now
+    try:
+        context = mp.get_context("fork")
+    except ValueError:           # no fork (Windows): workers import the package themselves
+        context = None
+    return ProcessPoolExecutor(workers, mp_context=context)
+
+
 def _cmd_batch(ns) -> int:
     try:
         src = sys.stdin if ns.input == "-" else open(ns.input, encoding="utf-8")
@@ -89,20 +116,22 @@ def _cmd_batch(ns) -> int:
     except OSError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
-    jobs = [(ln, ns.digits, ns.exact) for ln in lines]
-    show = sys.stderr.isatty()
-    errors = 0
-    if ns.workers > 1:
-        pool = ProcessPoolExecutor(ns.workers)
-        results = pool.map(_solve_line, jobs, chunksize=max(1, len(jobs) // (8 * ns.workers) or 1))
-    else:
-        pool, results = None, map(_solve_line, jobs)
+    show = ns.progress == "always" or (ns.progress == "auto" and sys.stderr.isatty())
+    total, errors, done = len(lines), 0, 0
+    # lines travel to the workers in chunks and come back as finished JSON text, so the
+    # parent only writes; chunks are small enough to balance the load and feed the progress bar
+    size = max(1, min(256, total // (8 * max(1, ns.workers)) or 1))
+    jobs = ((chunk, ns.digits, ns.exact) for chunk in _chunks(lines, size))
+    pool = _pool(ns.workers) if ns.workers > 1 and total > size else None
+    results = pool.map(_solve_chunk, jobs) if pool else map(_solve_chunk, jobs)
     try:
-        for i, out in enumerate(results, 1):
-            errors += out.get("error") is not None
-            dst.write(json.dumps(out) + "\n")
-            if show and (i % 50 == 0 or i == len(jobs)):
-                print(f"\r{i}/{len(jobs)} lines", end="", file=sys.stderr)
+        for chunk in results:
+            for text, bad in chunk:
+                errors += bad
+                dst.write(text + "\n")
+            done += len(chunk)
+            if show:
+                _progress(done, total)
     finally:
         if pool:
             pool.shutdown()
@@ -110,8 +139,13 @@ def _cmd_batch(ns) -> int:
         print(file=sys.stderr)
     if dst is not sys.stdout:
         dst.close()
-    print(f"batch: {len(jobs)} lines, {len(jobs) - errors} solved, {errors} with errors", file=sys.stderr)
+    print(f"batch: {total} lines, {total - errors} solved, {errors} with errors", file=sys.stderr)
     return 0
+
+
+def _progress(done: int, total: int, width: int = 30) -> None:
+    filled = width * done // max(total, 1)
+    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} lines", end="", file=sys.stderr, flush=True)
 
 
 def _cmd_derive(ns) -> int:
@@ -145,7 +179,9 @@ def build_parser() -> argparse.ArgumentParser:
     bt.add_argument("-o", "--output", default="-")
     bt.add_argument("--digits", type=int, default=30)
     bt.add_argument("--exact", action="store_true")
-    bt.add_argument("--workers", type=int, default=1)
+    bt.add_argument("--workers", type=int, default=1, help="processes to spread the lines over (order is kept)")
+    bt.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                    help="progress bar on stderr (auto: when stderr is a terminal)")
     bt.set_defaults(func=_cmd_batch)
     d = sub.add_parser("derive", help="re-derive and check the decomposition table (exact proofs)")
     dmode = d.add_mutually_exclusive_group(required=True)

@@ -14,7 +14,7 @@ import random as _random
 
 from flint import fmpq
 
-__all__ = ["SAMPLERS", "small_rational", "cos_pair"]
+__all__ = ["SAMPLERS", "small_rational", "cos_pair", "through_point", "double_point"]
 
 
 def small_rational(rng: _random.Random, lo: int = -9, hi: int = 9, den: int = 9) -> fmpq:
@@ -94,6 +94,53 @@ def _with(overrides):
     return sample
 
 
+def through_point(rng: _random.Random, x=None, y=None):
+    """((p, q, r, a, b), (x, y)): random p, q, r and a rational point (x, y) on ES.
+
+    p1 and p2 are linear in a and b: with v = x^2 + y^2 - r x y,
+    a = (y^2 - p y + 1) / v and b = (x^2 - q x + 1) / v.
+    """
+    while True:
+        x0 = x if x is not None else small_rational(rng, -6, 6, 7)
+        y0 = y if y is not None else small_rational(rng, -6, 6, 7)
+        p, q, r = (small_rational(rng, -3, 3, 7) for _ in range(3))
+        v = x0 * x0 + y0 * y0 - r * x0 * y0
+        if v != 0:
+            return (p, q, r, (y0 * y0 - p * y0 + 1) / v, (x0 * x0 - q * x0 + 1) / v), (x0, y0)
+
+
+def _jacobian_scaled(x, y, p, q, r):
+    """v^2 det J(p1, p2) at (x, y), with a, b eliminated as in :func:`through_point` (bilinear in p, q)."""
+    v = x * x + y * y - r * x * y
+    A, B = y * y - p * y + 1, x * x - q * x + 1            # a = A / v, b = B / v
+    return (A * B * (r * y - 2 * x) * (r * x - 2 * y)
+            - (2 * (v - A) * y - p * v + A * r * x) * (2 * (v - B) * x - q * v + B * r * y))
+
+
+def double_point(rng: _random.Random, positive: bool = True):
+    """((p, q, r, a, b), (x, y)): (x, y) is a solution of ES where det J = 0 (a double solution).
+
+    For real scenes this is the camera on the danger cylinder.  Given x, y, r and p, the
+    condition v^2 det J = alpha p q + beta p + gamma q + delta = 0 is linear in q.
+    """
+    lo = 0 if positive else -4
+    while True:
+        x, y = small_rational(rng, lo, 4, 6), small_rational(rng, lo, 4, 6)
+        r, p = small_rational(rng, -2, 2, 7), small_rational(rng, -3, 3, 7)
+        if x == 0 or y == 0 or x * x + y * y - r * x * y == 0:
+            continue
+        f = lambda pp, qq: _jacobian_scaled(x, y, pp, qq, r)  # noqa: E731
+        delta = f(0, 0)
+        beta, gamma = f(1, 0) - delta, f(0, 1) - delta
+        alpha = f(1, 1) - beta - gamma - delta
+        if alpha * p + gamma == 0:
+            continue
+        q = -(beta * p + delta) / (alpha * p + gamma)
+        v = x * x + y * y - r * x * y
+        a, b = (y * y - p * y + 1) / v, (x * x - q * x + 1) / v
+        return (p, q, r, a, b), (x, y)
+
+
 SAMPLERS = {
     "generic": _generic,
     "a0=0": _a0,
@@ -118,4 +165,6 @@ SAMPLERS = {
     "seed I0=0": _with({2: lambda g, pt: fmpq(0), 1: lambda g, pt: fmpq(0),
                         0: lambda g, pt: fmpq(1)}),
     "small integers": lambda rng: tuple(fmpq(rng.randint(-2, 2)) for _ in range(5)),
+    "through a rational point": lambda rng: through_point(rng)[0],
+    "double solution (det J = 0)": lambda rng: double_point(rng, positive=rng.random() < 0.5)[0],
 }

@@ -1,27 +1,49 @@
-"""Coverage of the table, sampled exactly on every stratum (evidence, not proof: see docs/decomposition.md).
+"""Cross-check of the engine against the independent route (evidence, not proof: see docs/decomposition.md).
 
-For each point, built on its stratum from a rational parametrisation, every complex
-solution found by the independent route (shear + resultant + factorisation over Q)
-must be found by the table-driven engine with the same multiplicity, and vice versa;
-at least one set must apply; no Table 1 bound may be exceeded.
+For each point, every complex solution found by the independent route (shear + resultant +
+factorisation over Q, :mod:`p3p_classify.oracle`) must be found by the table-driven engine
+with the same multiplicity, and vice versa (``solve_point(..., verify=True)`` raises
+otherwise); at least one set must apply; no Table 1 bound may be exceeded.  Categories
+(default run, instance counts in :data:`COUNTS`):
+
+* every stratum sampler of :mod:`p3p_classify.strata`, intersections included;
+* random rational scenes (exact generator), whose true solution must be found;
+* random parameters through a known rational solution, which must be found;
+* double solutions (det J = 0, the danger cylinder for real scenes): multiplicity >= 2;
+* the certified fast path against the exact route, digit for digit.
 """
+import importlib
 import random
 
 import pytest
+from flint import fmpq
 
+from p3p_classify.report import result_to_dict
 from p3p_classify.solve import solve_point
-from p3p_classify.strata import SAMPLERS
+from p3p_classify.strata import SAMPLERS, double_point, through_point
+
+solve_module = importlib.import_module("p3p_classify.solve")
 
 N_DEFAULT = 200
+COUNTS = {"strata": N_DEFAULT * len(SAMPLERS), "scenes": 1000, "through a point": 1000, "double solutions": 1000,
+          "fast vs exact route": 300}
+
+
+def _check(pt):
+    res = solve_point(pt, verify=True)       # raises OracleMismatch on any disagreement
+    assert res.triangular_sets, pt
+    assert not any(row["exceeded"] for row in res.table1), (pt, res.table1)
+    return res
 
 
 def _run(name, n, seed):
     rng = random.Random(seed)
     for _ in range(n):
-        pt = SAMPLERS[name](rng)
-        res = solve_point(pt, verify=True)       # raises OracleMismatch on any disagreement
-        assert res.triangular_sets, pt
-        assert not any(row["exceeded"] for row in res.table1), (pt, res.table1)
+        _check(SAMPLERS[name](rng))
+
+
+def test_default_cross_check_has_at_least_2000_instances():
+    assert sum(COUNTS.values()) >= 2000
 
 
 @pytest.mark.parametrize("name", list(SAMPLERS))
@@ -35,6 +57,79 @@ def test_stratum_matches_oracle_long(name):
     _run(name, 5000, seed=7)
 
 
+def _point_of(res, x, y):
+    return [pt for pt in res.points if pt.x.rational == x and pt.y.rational == y]
+
+
+def _scenes(n, seed):
+    try:
+        from p3p_classify.generator import generate
+    except ImportError:
+        pytest.skip("no scene generator")
+    rng = random.Random(seed)
+    for _ in range(n):
+        rec = generate("generic", rng)
+        t = rec["truth"]
+        dA, dB, dC = (fmpq(d) for d in t["depths"])
+        yield tuple(fmpq(t["params"][k]) for k in "pqrab"), (dA / dC, dB / dC)
+
+
+def test_random_scenes_match_oracle_and_contain_the_truth():
+    for pt, (x, y) in _scenes(COUNTS["scenes"], seed=11):
+        res = _check(pt)
+        hits = [s for s in res.solutions if s.x.rational == x and s.y.rational == y]
+        assert len(hits) == 1 and hits[0].multiplicity >= 1, (pt, x, y)
+
+
+def test_parameters_through_a_rational_point():
+    rng = random.Random(5)
+    for _ in range(COUNTS["through a point"]):
+        pt, (x, y) = through_point(rng)
+        res = _check(pt)
+        if res.infinite:          # the point may lie on a curve of solutions
+            continue
+        assert len(_point_of(res, x, y)) == 1, (pt, x, y)
+
+
+def test_double_solutions_have_multiplicity_at_least_two():
+    rng = random.Random(9)
+    seen = 0
+    for _ in range(COUNTS["double solutions"]):
+        pt, (x, y) = double_point(rng, positive=rng.random() < 0.5)
+        res = _check(pt)
+        if res.infinite:
+            continue
+        hit = _point_of(res, x, y)
+        assert len(hit) == 1 and hit[0].multiplicity >= 2, (pt, x, y, [p.multiplicity for p in hit])
+        seen += 1
+    assert seen >= COUNTS["double solutions"] * 0.9
+
+
+def test_fast_path_agrees_with_exact_route_digit_for_digit():
+    """Same counts, same physical solutions, same 30 digits, same exact numbers."""
+    from p3p_classify.classify import classify_point
+    rng = random.Random(17)
+    pts = [pt for pt, _ in _scenes(COUNTS["fast vs exact route"] // 2, seed=3)]
+    pts += [tuple(fmpq(rng.randint(-40, 40), rng.randint(1, 12)) for _ in range(5))
+            for _ in range(COUNTS["fast vs exact route"] - len(pts))]
+    fast_count = 0
+    for pt in pts:
+        cls = classify_point(pt)
+        fast = solve_module._main_branch_fast(pt, cls) if cls.sets == ["TS1"] else None
+        if fast is None:
+            continue
+        fast_count += 1
+        exact = solve_module._solve_exact(pt, cls)
+        assert (fast.n_complex, fast.n_real) == (exact.n_complex, exact.n_real), pt
+        for res in (fast, exact):
+            res.realizable, res.table1 = {}, []
+        assert result_to_dict(fast, 30) == result_to_dict(exact, 30), pt
+        for a in fast.points:
+            assert sum(a.x.equals(b.x) and a.y.equals(b.y) and a.multiplicity == b.multiplicity
+                       for b in exact.points) == 1, pt
+    assert fast_count >= 0.8 * len(pts)
+
+
 def test_samplers_land_on_their_strata():
     from p3p_classify.classify import classify_point
     rng = random.Random(3)
@@ -44,3 +139,13 @@ def test_samplers_land_on_their_strata():
         for _ in range(20):
             values = classify_point(SAMPLERS[name](rng)).values
             assert all(values[c] == 0 for c in conds), name
+
+
+def test_double_point_sampler_vanishes_the_jacobian():
+    from p3p_classify.multiplicity import jacobian
+    from p3p_classify.solve import es_polynomials
+    rng = random.Random(1)
+    for _ in range(50):
+        pt, (x, y) = double_point(rng)
+        P1, P2 = es_polynomials(pt)
+        assert P1(x, y) == 0 and P2(x, y) == 0 and jacobian(P1, P2)(x, y) == 0
