@@ -1,6 +1,6 @@
 """Speed of classify + solve on generic instances, side by side with fixed references.
 
-    python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 3] [--batch-lines 4000]
+    python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 3] [--batch-lines 20000]
 
 Instances are random rational scenes (exact: rational unit bearings and depths) from
 :mod:`p3p_classify.generator` (kind ``generic``), so every instance has a rational true
@@ -179,13 +179,22 @@ def run_batch(lines, workers: int) -> float:
     return dt
 
 
+def machine_parallelism(seconds: float = 1.0) -> float:
+    """Throughput of two busy processes relative to one (what any 2-worker run can reach here)."""
+    code = "import time\nt=time.perf_counter()\nn=0\nwhile time.perf_counter()-t<%f: n+=1\nprint(n)" % seconds
+    one = int(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True).stdout)
+    procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    two = sum(int(p.communicate()[0]) for p in procs)
+    return two / one
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=int, default=300, help="generic instances")
     ap.add_argument("--seed", type=int, default=2026)
     ap.add_argument("--repeat", type=int, default=3, help="runs per instance and method (best kept)")
     ap.add_argument("--sympy", type=int, default=3, help="instances for the sympy baseline (0: skip)")
-    ap.add_argument("--batch-lines", type=int, default=4000, help="lines for the batch throughput (0: skip)")
+    ap.add_argument("--batch-lines", type=int, default=20000, help="lines for the batch throughput (0: skip)")
     ns = ap.parse_args(argv)
 
     pts, source = instances(ns.n, ns.seed)
@@ -238,16 +247,24 @@ def main(argv=None):
         lines = [json.dumps({**{k: str(v) for k, v in zip("pqrab", pts[i % len(pts)])}, "id": i})
                  for i in range(ns.batch_lines)]
         best = {1: float("inf"), 2: float("inf")}
+        start = float("inf")
         for _ in range(2):
             for w in (1, 2):
                 best[w] = min(best[w], run_batch(lines, w))
+            start = min(start, run_batch(lines[:1], 1))
         print()
-        print(f"batch, {ns.batch_lines} lines (wall clock incl. start-up, best of 2):")
+        print(f"batch, {ns.batch_lines} lines (wall clock of the whole command, best of 2; start-up "
+              f"alone {start:.2f} s):")
         for w in (1, 2):
-            print(f"  --workers {w}: {best[w]:6.2f} s   {ns.batch_lines / best[w]:8.0f} lines/s")
+            print(f"  --workers {w}: {best[w]:6.2f} s   {ns.batch_lines / best[w]:8.0f} lines/s   "
+                  f"(after start-up: {ns.batch_lines / (best[w] - start):8.0f} lines/s)")
         sp_ = best[1] / best[2]
+        print(f"  after start-up: workers 2 / workers 1 = {(best[1] - start) / (best[2] - start):.2f}")
+        par = machine_parallelism()
         print(f"  throughput ratio workers 2 / workers 1: {sp_:.2f}  (target >= 1.7: "
               f"{'met' if sp_ >= 1.7 else 'MISSED'})")
+        print(f"  reference: two busy processes on this machine right now reach {par:.2f}x one "
+              f"(other load shares the cores); batch reaches {sp_ / par:.0%} of that")
 
 
 if __name__ == "__main__":

@@ -43,6 +43,8 @@ def _solve_line(args):
         out["error"] = None
     except (InputError, ValueError, ArithmeticError) as e:
         out = {"error": str(e)}
+    except Exception as e:      # an internal failure on one line must not stop the batch
+        out = {"error": f"internal error: {type(e).__name__}: {e}"}
     clash = sorted(set(echoed) & (set(out) | {"components", "solutions", "error"}))
     merged = dict(echoed)
     merged.update(out)
@@ -120,10 +122,16 @@ def _cmd_batch(ns) -> int:
     total, errors, done = len(lines), 0, 0
     # lines travel to the workers in chunks and come back as finished JSON text, so the
     # parent only writes; chunks are small enough to balance the load and feed the progress bar
-    size = max(1, min(256, total // (8 * max(1, ns.workers)) or 1))
-    jobs = ((chunk, ns.digits, ns.exact) for chunk in _chunks(lines, size))
-    pool = _pool(ns.workers) if ns.workers > 1 and total > size else None
-    results = pool.map(_solve_chunk, jobs) if pool else map(_solve_chunk, jobs)
+    size = max(1, min(64, total // (8 * max(1, ns.workers)) or 1))
+    jobs = [(chunk, ns.digits, ns.exact) for chunk in _chunks(lines, size)]
+    pool = _pool(ns.workers - 1) if ns.workers > 1 and len(jobs) > 1 else None
+    if pool:
+        # this process is one of the K workers: it takes every K-th chunk itself and
+        # collects the others, in order, from the K - 1 pool processes
+        futures = {i: pool.submit(_solve_chunk, job) for i, job in enumerate(jobs) if i % ns.workers}
+        results = (futures[i].result() if i in futures else _solve_chunk(job) for i, job in enumerate(jobs))
+    else:
+        results = map(_solve_chunk, jobs)
     try:
         for chunk in results:
             for text, bad in chunk:
