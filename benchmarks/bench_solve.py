@@ -1,6 +1,6 @@
 """Speed of classify + solve on generic instances, side by side with fixed references.
 
-    python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 3] [--batch-lines 20000]
+    python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 5] [--batch-lines 20000]
 
 Instances are random rational scenes (exact: rational unit bearings and depths) from
 :mod:`p3p_classify.generator` (kind ``generic``), so every instance has a rational true
@@ -193,7 +193,7 @@ def main(argv=None):
     ap.add_argument("--n", type=int, default=300, help="generic instances")
     ap.add_argument("--seed", type=int, default=2026)
     ap.add_argument("--repeat", type=int, default=3, help="runs per instance and method (best kept)")
-    ap.add_argument("--sympy", type=int, default=3, help="instances for the sympy baseline (0: skip)")
+    ap.add_argument("--sympy", type=int, default=5, help="instances for the sympy baseline (0: skip)")
     ap.add_argument("--batch-lines", type=int, default=20000, help="lines for the batch throughput (0: skip)")
     ns = ap.parse_args(argv)
 
