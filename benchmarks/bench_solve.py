@@ -34,7 +34,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, ROOT)
 
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly  # noqa: E402
+from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly  # noqa: E402
 
 from p3p_classify.algebraic import precision  # noqa: E402
 from p3p_classify.report import result_to_dict  # noqa: E402
