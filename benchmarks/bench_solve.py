@@ -37,6 +37,7 @@ sys.path.insert(0, ROOT)
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly  # noqa: E402
 
 from p3p_classify.algebraic import precision  # noqa: E402
+from p3p_classify.points import in_y  # noqa: E402
 from p3p_classify.report import result_to_dict  # noqa: E402
 from p3p_classify.solve import solve_point  # noqa: E402
 
@@ -45,11 +46,7 @@ from p3p_classify.solve import solve_point  # noqa: E402
 
 def instances(n: int, seed: int):
     """(p, q, r, a, b) as fmpq from random rational scenes."""
-    try:
-        from p3p_classify.generator import generate
-    except ImportError:                       # fallback: the small local helper
-        from scenes import scenes
-        return [tuple(fmpq(v.numerator, v.denominator) for v in s) for s, _ in scenes(n, seed)], "benchmarks/scenes.py"
+    from p3p_classify.generator import generate
     rng = random.Random(seed)
     out = []
     for _ in range(n):
@@ -64,17 +61,8 @@ _XY = fmpq_mpoly_ctx.get(("x", "y"), "lex")
 
 
 def _in_y(P):
-    rows: dict = {}
-    for (i, j), c in P.to_dict().items():
-        rows.setdefault(j, {})[i] = c
-    out = []
-    for j in range(3):
-        d = rows.get(j, {})
-        dense = [fmpq(0)] * (max(d, default=-1) + 1)
-        for i, c in d.items():
-            dense[i] = c
-        out.append(fmpq_poly(dense))
-    return out
+    """Coefficients in Q[x] of y^0, y^1, y^2 (padded: a vanishing top coefficient stays a 0 entry)."""
+    return (in_y(P) + [fmpq_poly(0)] * 3)[:3]
 
 
 def independent_route(params):

@@ -361,7 +361,8 @@ def _ferrari(b: float, c: float, d: float, e: float) -> list[complex]:
 _CUBE_ROOTS = (1, complex(-0.5, 3 ** 0.5 / 2), complex(-0.5, -(3 ** 0.5) / 2))
 
 
-def _polish(fl: tuple, z: complex, steps: int = 2) -> complex:
+def _polish(fl: tuple, z, steps: int = 2):
+    """Newton steps on the float quartic ``fl``; a float stays a float, a complex a complex."""
     a, b, c, d, e = fl
     for _ in range(steps):
         g = ((4 * a * z + 3 * b) * z + 2 * c) * z + d
@@ -369,16 +370,6 @@ def _polish(fl: tuple, z: complex, steps: int = 2) -> complex:
             break
         z = z - ((((a * z + b) * z + c) * z + d) * z + e) / g
     return z
-
-
-def _polish_real(fl: tuple, x: float, steps: int = 2) -> float:
-    a, b, c, d, e = fl
-    for _ in range(steps):
-        g = ((4 * a * x + 3 * b) * x + 2 * c) * x + d
-        if g == 0:
-            break
-        x = x - ((((a * x + b) * x + c) * x + d) * x + e) / g
-    return x
 
 
 def _aberth(fl: tuple, zs: list, iterations: int = 60) -> list:
@@ -566,7 +557,7 @@ def _certify_seeds(F: _Quartic, fl, approx, want):
     if want < len(approx):
         approx = sorted(approx, key=_realness)[:want]
     try:
-        seeds = sorted([_polish_real(fl, z.real, 1) for z in approx])
+        seeds = sorted([_polish(fl, z.real, 1) for z in approx])
     except (OverflowError, ZeroDivisionError):
         return None
     if any(s != s or abs(s) == float("inf") for s in seeds):

@@ -4,54 +4,29 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from concurrent.futures import ProcessPoolExecutor
 
-from .numbers import InputError, json_number_to_rational, to_rational
+from .jsonl import exact_value, record, run
+from .numbers import InputError, to_rational
 from .report import result_to_dict
 
 KEYS = ("p", "q", "r", "a", "b")
 
 
-class _Number(str):
-    """Marks a JSON number token, read exactly from its decimal text."""
+RESERVED = ("components", "solutions", "error")     # output keys that win even on a failed line
 
 
-def _solve_line(args):
-    line, digits, exact = args
+def _solve_params(obj, digits: int, exact: bool) -> dict:
     from .solve import solve_point
-    try:
-        obj = json.loads(line, parse_float=_Number, parse_int=_Number)
-    except json.JSONDecodeError as e:
-        return {"error": f"not JSON: {e.msg} at column {e.colno}"}
-    if not isinstance(obj, dict):
-        return {"error": f"not a JSON object: {type(obj).__name__}"}
-    echoed = {k: v for k, v in json.loads(line).items() if k not in KEYS}  # echoed unchanged
-    try:
-        missing = [k for k in KEYS if k not in obj]
-        if missing:
-            raise InputError(f"missing key(s): {', '.join(missing)}")
-        params = []
-        for k in KEYS:
-            v = obj[k]
-            if isinstance(v, _Number):
-                params.append(json_number_to_rational(str(v)))
-            elif isinstance(v, str):
-                params.append(to_rational(v, k))
-            else:
-                raise InputError(f"{k}: expected a number or a rational string, got {json.dumps(v)}")
-        out = result_to_dict(solve_point(tuple(params)), digits, exact)
-        out["error"] = None
-    except (InputError, ValueError, ArithmeticError) as e:
-        out = {"error": str(e)}
-    except Exception as e:      # an internal failure on one line must not stop the batch
-        out = {"error": f"internal error: {type(e).__name__}: {e}"}
-    clash = sorted(set(echoed) & (set(out) | {"components", "solutions", "error"}))
-    merged = dict(echoed)
-    merged.update(out)
-    if clash:
-        note = f"input key(s) {', '.join(clash)} clash with output keys; output kept"
-        merged["error"] = note if merged.get("error") is None else merged["error"] + "; " + note
-    return merged
+    missing = [k for k in KEYS if k not in obj]
+    if missing:
+        raise InputError(f"missing key(s): {', '.join(missing)}")
+    params = tuple(exact_value(obj[k], k) for k in KEYS)
+    return result_to_dict(solve_point(params), digits, exact)
+
+
+def solve_line(line: str, digits: int = 30, exact: bool = False) -> dict:
+    """One ``batch`` line: {p, q, r, a, b, ...} in, the result (or a specific error) out."""
+    return record(line, KEYS, lambda obj: _solve_params(obj, digits, exact), RESERVED)
 
 
 def _cmd_solve(ns) -> int:
@@ -83,77 +58,13 @@ def _cmd_solve(ns) -> int:
     return 0
 
 
-def _solve_chunk(args):
-    """Worker: a chunk of lines -> their output lines (JSON text) and error flags, in order."""
-    lines, digits, exact = args
-    out = []
-    for ln in lines:
-        d = _solve_line((ln, digits, exact))
-        out.append((json.dumps(d), d.get("error") is not None))
-    return out
-
-
-def _chunks(lines, size):
-    for i in range(0, len(lines), size):
-        yield lines[i:i + size]
-
-
-def _pool(workers: int):
-    """A process pool whose workers start from this (warm) process when the platform allows."""
-    import multiprocessing as mp
+def _warm():
     from .solve import solve_point
-    solve_point(tuple(to_rational(v) for v in ("1/3", "2/5", "-1/7", "6/5", "3/4")))   # compile and cache now
-    try:
-        context = mp.get_context("fork")
-    except ValueError:           # no fork (Windows): workers import the package themselves
-        context = None
-    return ProcessPoolExecutor(workers, mp_context=context)
+    solve_point(tuple(to_rational(v) for v in ("1/3", "2/5", "-1/7", "6/5", "3/4")))
 
 
 def _cmd_batch(ns) -> int:
-    try:
-        src = sys.stdin if ns.input == "-" else open(ns.input, encoding="utf-8")
-        lines = [ln for ln in src.read().splitlines() if ln.strip()]
-        dst = sys.stdout if ns.output == "-" else open(ns.output, "w", encoding="utf-8")
-    except OSError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
-    show = ns.progress == "always" or (ns.progress == "auto" and sys.stderr.isatty())
-    total, errors, done = len(lines), 0, 0
-    # lines travel to the workers in chunks and come back as finished JSON text, so the
-    # parent only writes; chunks are small enough to balance the load and feed the progress bar
-    size = max(1, min(64, total // (8 * max(1, ns.workers)) or 1))
-    jobs = [(chunk, ns.digits, ns.exact) for chunk in _chunks(lines, size)]
-    pool = _pool(ns.workers - 1) if ns.workers > 1 and len(jobs) > 1 else None
-    if pool:
-        # this process is one of the K workers: it takes every K-th chunk itself and
-        # collects the others, in order, from the K - 1 pool processes
-        futures = {i: pool.submit(_solve_chunk, job) for i, job in enumerate(jobs) if i % ns.workers}
-        results = (futures[i].result() if i in futures else _solve_chunk(job) for i, job in enumerate(jobs))
-    else:
-        results = map(_solve_chunk, jobs)
-    try:
-        for chunk in results:
-            for text, bad in chunk:
-                errors += bad
-                dst.write(text + "\n")
-            done += len(chunk)
-            if show:
-                _progress(done, total)
-    finally:
-        if pool:
-            pool.shutdown()
-    if show:
-        print(file=sys.stderr)
-    if dst is not sys.stdout:
-        dst.close()
-    print(f"batch: {total} lines, {total - errors} solved, {errors} with errors", file=sys.stderr)
-    return 0
-
-
-def _progress(done: int, total: int, width: int = 30) -> None:
-    filled = width * done // max(total, 1)
-    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} lines", end="", file=sys.stderr, flush=True)
+    return run(ns, solve_line, (ns.digits, ns.exact), "batch", warm=_warm)
 
 
 def _cmd_derive(ns) -> int:

@@ -351,7 +351,7 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
     result = _main_branch_fast(params, cls) if cls.sets == ["TS1"] else None
     if result is None:
         result = _solve_exact(params, cls)
-    result.realizable = _realizability(params, cls.values)
+    result.realizable = realizability(params, cls.values if isinstance(cls.values, ConditionValues) else None)
     result.table1 = _table1_check(cls, result)
     for row in result.table1:
         if row["exceeded"]:
@@ -360,39 +360,6 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
         from .oracle import check_against_oracle
         check_against_oracle(result)
     return result
-
-
-def _realizability(params, values) -> dict:
-    """:func:`p3p_classify.physical.realizability`, reusing the classifier's exact G and I0.
-
-    Same keys, same values (tests check it against physical.realizability); only faster.
-    """
-    if not isinstance(values, ConditionValues):
-        return realizability(params)
-    # everything scaled by powers of the common denominator d > 0: P = d p, ..., G3 = d^3 G
-    d = values.den
-    P, Q, R, A, B = (values.integer(n) for n in PARAMETERS)
-    G, I0 = values.integer("G"), values.integer("I0")
-    sides = A > 0 and B > 0
-    cos_ok = -2 * d < P < 2 * d and -2 * d < Q < 2 * d and -2 * d < R < 2 * d
-    gram_ok = G <= 0                                      # 4 det(Gram) = -G >= 0
-    tri = sides and 2 * (A * B + (A + B) * d) - A * A - B * B - d * d > 0
-    rep = {
-        "angles_in_open_interval": cos_ok,
-        "gram_determinant_nonnegative": gram_ok,
-        "coplanar_rays": G == 0,
-        "sides_positive": sides,
-        "triangle_inequalities": tri,
-        "angle_conditions": cos_ok and gram_ok,
-        "seed_I0_nonzero": I0 != 0,
-    }
-    rep["realizable"] = cos_ok and gram_ok and tri
-    rep["failed"] = [k for k in _REALIZABILITY_FAILED if not rep[k]]
-    return rep
-
-
-_REALIZABILITY_FAILED = ("angles_in_open_interval", "gram_determinant_nonnegative", "sides_positive",
-                         "triangle_inequalities", "seed_I0_nonzero")
 
 
 def _table1_check(cls: Classification, result: SolveResult) -> list[dict]:

@@ -118,3 +118,24 @@ def test_fast_path_falls_back_on_a_double_root():
     res = solve(*pt, verify=True)
     assert res._points is not None
     assert max(p.multiplicity for p in res.points) >= 2
+
+
+def test_realizability_paths_agree_on_every_stratum():
+    """The classifier-reuse path, the standalone path and a direct fmpq reading agree exactly."""
+    import random
+
+    from p3p_classify.classify import classify_point
+    from p3p_classify.physical import realizability
+    from p3p_classify.strata import SAMPLERS
+    rng = random.Random(5)
+    for name, sampler in SAMPLERS.items():
+        for _ in range(40):
+            pt = sampler(rng)
+            p, q, r, a, b = pt
+            direct = {"coplanar_rays": 4 - p * p - q * q - r * r + p * q * r == 0,
+                      "angles_in_open_interval": all(-2 < v < 2 for v in (p, q, r)),
+                      "seed_I0_nonzero": p * p + q * q + r * r - p * q * r - 1 != 0,
+                      "triangle_inequalities": a > 0 and b > 0 and 2 * (a * b + a + b) - a * a - b * b - 1 > 0}
+            alone = realizability(pt)
+            assert realizability(pt, classify_point(pt).values) == alone, name
+            assert {k: alone[k] for k in direct} == direct, name
