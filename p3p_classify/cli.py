@@ -1,4 +1,4 @@
-"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate`` (thin client of the library API)."""
+"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate | map`` (thin client of the library API)."""
 from __future__ import annotations
 
 import argparse
@@ -109,8 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--only", metavar="NAME[,NAME...]", help="with --check: run only these checks")
     d.add_argument("-v", "--verbose", action="store_true", help="print every check, its time and its proof")
     d.set_defaults(func=_cmd_derive)
-    from .cli_geometry import add_commands
-    add_commands(sub)            # pose-batch, generate
+    from . import cli_geometry, cli_maps
+    cli_geometry.add_commands(sub)      # pose-batch, generate
+    cli_maps.add_commands(sub)          # map
     return ap
 
 

@@ -1,0 +1,55 @@
+"""Solution-count maps: every cell is an exact solve; curves are marked, not counted."""
+import subprocess
+import sys
+
+import pytest
+from flint import fmpq
+
+from p3p_classify import solve
+from p3p_classify.maps import count_map, grid
+from p3p_classify.numbers import InputError
+
+
+def test_cells_are_exact_solves():
+    m = count_map({"p": "1/2", "q": "3/5", "r": "-1/3"}, ("a", "1/4", 2, 4), ("b", "1/3", 2, 3), count="real")
+    assert m.x_values == grid("1/4", 2, 4) and m.y_values[0] == fmpq(1, 3)
+    for j, b in enumerate(m.y_values):
+        for i, a in enumerate(m.x_values):
+            res = solve("1/2", "3/5", "-1/3", a, b)
+            assert m.counts[j][i] == res.n_real and m.components[j][i] == tuple(res.components)
+
+
+def test_curve_cells_hold_none():
+    # p = -1, q = r = 1, a = b = 1: p1 and p2 share x - y - 1
+    m = count_map({"p": -1, "q": 1, "r": 1}, ("a", [fmpq(1, 2), 1]), ("b", [1, 2]))
+    assert m.counts[0][1] is None and m.infinite == [(1, 1)]
+    assert ",1,1,," in m.to_csv().replace("\n", ",")
+
+
+def test_double_solutions_counted():
+    # det J = 0 at a rational point: the K = 0 example of docs/geometry.md has a double solution
+    m = count_map({"p": "32/25", "q": "8/5", "r": "8/5"}, ("a", [2]), ("b", [1, 2]), count="multiple")
+    assert m.counts[0][0] == 1
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(base={"p": 0, "q": 0}, x_axis=("a", 0, 1, 3), y_axis=("b", 0, 1, 3)), "missing"),
+    (dict(base={"p": 0, "q": 0, "r": 0}, x_axis=("a", 0, 1, 3), y_axis=("a", 0, 1, 3)), "different"),
+    (dict(base={"p": 0, "q": 0, "r": 0}, x_axis=("z", 0, 1, 3), y_axis=("b", 0, 1, 3)), "unknown parameter"),
+    (dict(base={"p": 0, "q": 0, "r": 0}, x_axis=("a", 0, 1, 1), y_axis=("b", 0, 1, 3)), "at least 2"),
+    (dict(base={"p": 0, "q": 0, "r": 0}, x_axis=("a", 0, 1, 3), y_axis=("b", 0, 1, 3), count="many"), "count"),
+])
+def test_bad_map_requests(kwargs, message):
+    with pytest.raises(InputError, match=message):
+        count_map(**kwargs)
+
+
+def test_map_command_writes_csv_and_png(tmp_path):
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    csv, png = tmp_path / "m.csv", tmp_path / "m.png"
+    out = subprocess.run([sys.executable, "-m", "p3p_classify.cli", "map", "--fixed", "p=1/2,q=1/2,r=1/2",
+                          "--x", "a", "1/10", "3", "6", "--y", "b", "1/10", "3", "5", "-o", str(csv), "--png", str(png)],
+                         capture_output=True, text=True, timeout=300, env={"MPLBACKEND": "Agg", **__import__("os").environ})
+    assert out.returncode == 0, out.stderr
+    assert csv.read_text().count("\n") == 31 and png.stat().st_size > 1000
+    assert "map: 30 cells" in out.stderr
