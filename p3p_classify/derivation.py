@@ -13,6 +13,13 @@ sympy is imported here only, never by :func:`p3p_classify.solve`.
 Soundness of a set (``sound:TSn``) means: at every parameter point of its stratum,
 every (x, y) with f(x) = 0, g(x, y) = 0 and init_y(g)(x) != 0 solves p1 = p2 = 0
 (the initial is taken on the stratum, as the solver does).  See :func:`soundness`.
+
+Completeness (``complete:TSn``, ``check_case_split``, ``check_common_factor_locus``) means: at every
+parameter point, every solution of ES lies in a set that applies there.  ``check_case_split`` walks a case
+tree over the table's conditions that reaches every point; ``complete:TSn`` proves that the row gives every
+solution of its share ("all", or those off / on the line r x = p); ``check_common_factor_locus`` finds every
+point where p1, p2 share a factor (TS15, TS17, TS18).  ``check_table1_bounds`` proves every row's bound.
+See :func:`completeness_proof`, :func:`case_split_proof`, :func:`bound_proof` and docs/decomposition.md.
 """
 from __future__ import annotations
 
@@ -25,7 +32,7 @@ from flint.utils.flint_exceptions import DomainError
 from .decomposition import FREE, PARAMETERS, POLYNOMIALS, TABLE, UNKNOWNS
 
 __all__ = ["CHECKS", "run_checks", "table_polynomial", "flint_polynomial", "soundness", "soundness_proof",
-           "prem", "check_names"]
+           "completeness_proof", "case_split_proof", "bound_proof", "prem", "check_names"]
 
 SYMS = sp.symbols(PARAMETERS + UNKNOWNS)
 p, q, r, a, b, x, y = SYMS
@@ -560,27 +567,392 @@ def soundness(ts) -> bool:
     return soundness_proof(ts)[0]
 
 
+# ---- every parameter point: curves, the case split, completeness and the Table 1 bounds ------------
+#
+# Soundness (above) says each set gives solutions of ES.  Completeness says the sets that apply at a point
+# give ALL of them.  It rests on three kinds of exact computation:
+#   check_common_factor_locus  the parameter points where p1, p2 share a factor (a curve of solutions) are
+#                              exactly TS15's stratum (b != 0) and TS17's, TS18's (b = 0);
+#   check_case_split           a case tree over the table's conditions reaches every parameter point; at each
+#                              leaf the rows that apply there (with their `unless` carve-outs) have shares that
+#                              together are all solutions;
+#   complete:TSn               every solution of ES in the row's share, at a point where the row applies, lies in
+#                              Zero(TS/T): its x-polynomial vanishes there, and its y-polynomial, with a nonzero
+#                              initial.
+# A share is "all", "r x != p" (the solutions off the line x = p/r) or "r x = p" (those on it).
+
+ALL, OFF_LINE, ON_LINE = "all", "r x != p", "r x = p"
+SHARE = {"TS8": OFF_LINE, "TS10": OFF_LINE, "TS15": OFF_LINE, "TS16": OFF_LINE,
+         "TS11": ON_LINE, "TS17": ON_LINE, "TS18": ON_LINE}
+
+
+def _row(name: str):
+    return next(ts for ts in TABLE if ts.name == name)
+
+
+def _xline():
+    return _GEN["r"] * _GEN["x"] - _GEN["p"]
+
+
+def _sp_groebner(polys, *gens):
+    return sp.groebner([_to_sympy(g) for g in polys], *gens, order="lex")
+
+
+def _b0_lines():
+    """b = 0: V(1 - a, a r x - p, 1 - a x^2, x^2 - q x + 1) = V(J+) u V(J-), J+- = (a - 1, x -+ 1, q -+ 2, p -+ r).
+
+    The generators are the y-coefficients of p1 and p2 at b = 0.  Proof: I lies in J+ and in J- (substitution),
+    and every product u v (u in J+, v in J-) lies in I (sympy Groebner basis).  Returns (ok, J+, J-).
+    """
+    g = _GEN
+    P1f, P2f = _es()
+    I = _coeffs(P1f.subs({"b": 0}), "y") + [P2f.subs({"b": 0})]
+    J = {s: [g["a"] - 1, g["x"] - s, g["q"] - 2 * s, g["p"] - s * g["r"]] for s in (1, -1)}
+    ok = all(sp.expand(_to_sympy(c).subs({a: 1, x: s, q: 2 * s, p: s * r})) == 0 for s in (1, -1) for c in I)
+    G = _sp_groebner(I, p, q, a, x, r)
+    ok = ok and all(G.contains(sp.expand(_to_sympy(u * v))) for u in J[1] for v in J[-1])
+    return ok, J[1], J[-1]
+
+
+def check_common_factor_locus():
+    """p1, p2 share a factor exactly on TS15's stratum (b != 0, R = 0 identically) and on TS17's, TS18's (b = 0).
+
+    b != 0: the y^2-coefficient of p2 is -b, so a common factor has positive degree in y; that happens exactly
+    when the resultant in y of the specialised p1, p2 is 0.  R is that resultant times a nonzero factor at every
+    such point: R(a=1) = -b Res_y(p1(a=1), p2(a=1)) (p1 of y-degree 1), R(a=1, p=r=0) = b^2 (1-x^2)^2 (y-degree 0),
+    and elsewhere both y-degrees are 2.  So the locus is a0 = .. = a4 = 0, b != 0: TS15's zero/nonzero lists.
+    b = 0: p2 = x^2 - q x + 1 is free of y, so a common factor is x - x0 with p2(x0) = 0 and p1(x0, y) = 0 for all y;
+    by _b0_lines that is x = 1 with a = 1, q = 2, p = r (TS17) or x = -1 with a = 1, q = -2, p = -r (TS18).
+    """
+    g = _GEN
+    P1f, P2f = _es()
+    R, bb = F("R"), g["b"]
+    ok = _coeffs(P2f, "y")[2] == -bb and check_resultant()
+    ok = ok and R.subs({"a": 1}) == -bb * P1f.subs({"a": 1}).resultant(P2f.subs({"a": 1}), "y")
+    ok = ok and R.subs({"a": 1, "p": 0, "r": 0}) == bb**2 * (1 - g["x"] ** 2) ** 2
+    ts15 = _row("TS15")
+    ok = ok and ts15.chain[0] == FREE and ts15.nonzero == ("b",) and \
+        sorted(str(_condition(c)) for c in ts15.zero) == sorted(str(c) for c in _coeffs(R, "x"))
+    lines_ok, Jp, Jm = _b0_lines()
+    ok = ok and lines_ok
+    for name, J in (("TS17", Jp), ("TS18", Jm)):
+        ts = _row(name)
+        if ts.chain[0] == FREE or ts.chain[1] != FREE or ts.nonzero:
+            return False
+        mine = [_condition(c) for c in ts.zero] + [F(ts.chain[0])]
+        ok = ok and _sp_groebner(mine, p, q, a, b, x, r).exprs == _sp_groebner([bb] + J, p, q, a, b, x, r).exprs
+    return bool(ok)
+
+
+def check_curve_is_a_line():
+    """On K = 0: r^2 L + K = (r x - p)(b r^2 y + H), H linear in x; so at a TS15 point (r != 0) the curve is one line.
+
+    A common factor of p1, p2 divides L = b p1 + (1-a) p2 and has positive degree in y (b != 0), so it is the line
+    b r^2 y + H = 0.  TS15 gives it off x = p/r, TS11 gives its point on x = p/r.  (On TS15 with r = 0, a + b = 1
+    makes L itself linear, and p != 0 there: sound:TS15.)
+    """
+    rr = _GEN["r"]
+    num = rr**2 * F("Q") + F("K")
+    if not divides(_xline(), num):
+        return False
+    H = num / _xline()
+    return _deg(H, "x") == 1 and rr**2 * F("L") + F("K") == _xline() * (_GEN["b"] * rr**2 * _GEN["y"] + H)
+
+
+# -- the case tree.  A node is (condition, subtree where it vanishes, subtree where it does not); a leaf is a
+#    list of entries "ROW" or "ROW|U1|U2" (ROW applies there unless one of its `unless` rows U does, which then
+#    applies instead), or "?TS17|TS18" (rows that apply exactly where their share has solutions), or None
+#    (no parameter point: the conditions contradict each other, proven by _Stratum).
+CASE_TREE = ("b",
+             ("am1", ["TS16", "?TS17|TS18"], ["TS14"]),
+             ("K",
+              ("r",
+               ("p", ("ab1", ["TS13"], ["TS9"]),
+                     ("ab1", ("I8", ["TS5|TS15"], ["TS4"]), None)),    # r = 0: K = (a + b - 1) p^2
+               ("a0", ["TS10|TS15", "TS11"], ["TS8", "TS11"])),
+              ("a0", ("a5", ["TS12|TS3|TS6|TS19"], ["TS2"]), ["TS1"])))
+
+
+def _leaves(node, zeros=(), nonzero=()):
+    if node is None or isinstance(node, list):
+        yield list(zeros), list(nonzero), node
+        return
+    cond, if_zero, if_nonzero = node
+    yield from _leaves(if_zero, zeros + (cond,), nonzero)
+    yield from _leaves(if_nonzero, zeros, nonzero + (cond,))
+
+
+def _applies_on_leaf(ts, zeros, nonzero) -> bool:
+    """Every zero condition of ts vanishes and every nonzero condition is nonzero, at every point of the leaf."""
+    st = _Stratum([_condition(c) for c in zeros], [_condition(c) for c in nonzero])
+    return (all(c in zeros or st.vanishes(_condition(c)) is True for c in ts.zero)
+            and all(c in nonzero or _uncertified(st.reduce(_condition(c)), st.nonzero) is None for c in ts.nonzero))
+
+
+def case_split_proof() -> tuple[bool, list[str]]:
+    """Walk CASE_TREE: every leaf is empty or covered, with shares that add up to all solutions."""
+    log, ok = [], True
+    names = {ts.name for ts in TABLE}
+    used = set()
+    for zeros, nonzero, leaf in _leaves(CASE_TREE):
+        where = ", ".join([f"{c} = 0" for c in zeros] + [f"{c} != 0" for c in nonzero])
+        if leaf is None:
+            empty = _Stratum([_condition(c) for c in zeros], [_condition(c) for c in nonzero]).empty
+            log.append(f"{'ok  ' if empty else 'FAIL'} {where}: no parameter point")
+            ok &= empty
+            continue
+        shares, good = set(), True
+        for entry in leaf:
+            conditional = entry.startswith("?")
+            main, *alts = entry.lstrip("?").split("|")
+            rows = [main] + alts
+            if not all(n in names for n in rows):
+                good = False
+                continue
+            used.update(rows)
+            if conditional:   # TS17/TS18: the solutions with r x = p at b = 0, a = 1 lie on their lines
+                good &= rows == ["TS17", "TS18"] and "am1" in zeros and "b" in zeros and check_common_factor_locus()
+                s = ON_LINE
+            else:
+                good &= _applies_on_leaf(_row(main), zeros, nonzero) and set(alts) == set(_row(main).unless)
+                s = ALL if all(SHARE.get(n, ALL) == ALL for n in rows) else OFF_LINE
+                if any(SHARE.get(n, ALL) == ON_LINE for n in rows):
+                    s = ON_LINE if all(SHARE.get(n, ALL) == ON_LINE for n in rows) else None
+            if s == OFF_LINE and "r" in zeros and "p" in nonzero:
+                s = ALL                                   # r = 0, p != 0: no solution has r x = p
+            shares.add(s)
+        good &= ALL in shares or {OFF_LINE, ON_LINE} <= shares
+        log.append(f"{'ok  ' if good else 'FAIL'} {where}: {', '.join(leaf)}")
+        ok &= good
+    missing = names - used
+    if missing:
+        log.append(f"FAIL rows reached by no leaf: {', '.join(sorted(missing))}")
+    return ok and not missing, log
+
+
+def check_case_split():
+    """Every parameter point is covered: the case tree over b, K, r, p, a + b - 1, I8, a0, a5 reaches every point,
+    and at each leaf the rows that apply (with their `unless` carve-outs) split the solutions into shares that
+    together are all of them; the leaf r = 0, p != 0, a + b != 1 of K = 0 is empty (K = (a+b-1) p^2 at r = 0).
+    """
+    return case_split_proof()[0]
+
+
+# -- completeness of each row on its share
+
+_MEMBERS = {   # polynomials that lie in the ideal (p1, p2), with the check that proves it
+    "p1": lambda: F("p1") == _es()[0], "p2": lambda: F("p2") == _es()[1], "R": check_resultant,
+    "L": check_linear_combination, "Y1": check_bezout,
+}
+
+
+def _init_ok(init, st, share) -> tuple[bool, str]:
+    """init (in x and the parameters) is nonzero at every solution of the share."""
+    if _deg(init, "x") <= 0:
+        return _uncertified(init, st.nonzero) is None, "a parameter-only initial, nonzero on the stratum"
+    if share == OFF_LINE and divides(_xline(), init):
+        h = init / _xline()
+        return (_deg(h, "x") <= 0 and _uncertified(h, st.nonzero) is None,
+                "initial h (r x - p) with h nonzero on the stratum: nonzero on the share r x != p")
+    return False, f"initial {_short(init)} may vanish at a solution"
+
+
+def _multiple_of(E, f, st):
+    """E = h f on the stratum (after reduction) with h free of x, y and nonzero there: h, or None."""
+    Er = st.reduce_coefficients(E)
+    fr = st.reduce_coefficients(f)
+    if fr == 0:
+        return None
+    try:
+        h = Er / fr.primitive()[1]
+        if h * fr.primitive()[1] == Er and h.degrees()[_IX["x"]] == 0 and h.degrees()[_IX["y"]] == 0 \
+                and _uncertified(h, st.nonzero) is None:
+            return h
+    except DomainError:
+        pass
+    return _ZERO + 1 if st.vanishes(Er - fr) is True else None
+
+
+def _x_complete(ts, st, share) -> tuple[bool, str]:
+    """Every solution's x0 (in the share) is a root of the row's x-polynomial."""
+    fx = ts.chain[0]
+    if fx == FREE:
+        return True, "x is free"
+    f = F(fx)
+    if fx in _MEMBERS:
+        ok = _MEMBERS[fx]() and _deg(st.reduce_coefficients(f), "y") <= 0
+        return ok, f"{fx} lies in (p1, p2) and is free of y on the stratum"
+    if fx == "cubic":
+        # a5 R = a1 cubic mod a0; a1 != 0 there, else a0 = a1 = 0 and a5 != 0 force every a_i = 0 (the minors),
+        # so R = 0 identically and K = 0 (r^4 R(p/r) = K^2, homogenised) -- but K != 0 on the stratum
+        ok = (check_cubic() and check_k_line() and "a0" in ts.zero and {"a5", "K"} <= set(ts.nonzero)
+              and divides(F("a0"), F("a5") * F("R") - F("a1") * f))
+        return ok, "a5 R = a1 cubic mod a0, a1 != 0 (else R = 0, K = 0): roots of R are roots of the cubic"
+    if fx == "xline":
+        return f == _xline() and share == ON_LINE, "the share is the line r x = p itself"
+    if fx in ("xm1", "xp1"):
+        s = 1 if fx == "xm1" else -1
+        return (f == _GEN["x"] - s and share == ON_LINE and _b0_lines()[0],
+                "solutions with r x = p at b = 0, a = 1 have x = +-1 on exactly these strata (_b0_lines)")
+    if fx == "R8":
+        ok = ("K" in ts.zero and _uncertified(st.reduce(_GEN["r"]), st.nonzero) is None and share == OFF_LINE
+              and divides(F("K"), _GEN["r"] ** 4 * F("R") - _xline() ** 2 * f))
+        return ok, "r^4 R = (r x - p)^2 R8 on K = 0, r != 0 (check_r8): roots of R off x = p/r are roots of R8"
+    for E, what in ((F("R"), "R"), (F("L"), "L")):            # R or L, reduced on the stratum, is h f (h != 0)
+        if _deg(st.reduce_coefficients(E), "y") <= 0 and _multiple_of(E, f, st) is not None and _MEMBERS[what]():
+            return True, f"{what} (in (p1, p2)) is h {fx} on the stratum with h nonzero there"
+    gy = ts.chain[1]
+    if gy != FREE and _deg(F(gy), "y") == 1 and _y_complete(ts, st, share, x_done=False)[0]:
+        g = st.reduce_coefficients(F(gy))      # g is satisfied by every solution: eliminate y from p2 with it
+        for P in _es():
+            E = prem(st.reduce_coefficients(P), g, "y")
+            if _multiple_of(E, f, st) is not None:
+                return True, f"prem_y(p_i, {gy}) is h {fx} on the stratum with h nonzero there"
+    return False, f"no certificate that {fx} vanishes at every solution"
+
+
+def _y_complete(ts, st, share, x_done=True) -> tuple[bool, str]:
+    """Every solution's (x0, y0) (in the share) satisfies the y-polynomial, with a nonzero initial at x0."""
+    gy = ts.chain[1]
+    if gy == FREE:
+        return True, "y is free"
+    g = st.reduce_coefficients(F(gy))
+    if _deg(g, "y") < 1:
+        return False, f"{gy} is free of y on the stratum"
+    init = _coeffs(g, "y")[-1]
+    ok_init, why = _init_ok(init, st, share)
+    if gy in _MEMBERS:
+        return _MEMBERS[gy]() and ok_init, f"{gy} lies in (p1, p2); {why}"
+    for m in ("L", "Y1"):                      # g is a nonzero multiple of an ideal member on the stratum
+        if _MEMBERS[m]() and _multiple_of(F(m), F(gy), st) is not None:
+            return ok_init, f"{m} (in (p1, p2)) is h {gy} on the stratum, h nonzero; {why}"
+    # uniqueness: Y1 has the nonzero initial b K^2, so y0 is the only y with (x0, y) a solution; the row is sound,
+    # so (x0, y1) with g(x0, y1) = 0 is a solution: y1 = y0
+    y1_init = _uncertified(st.reduce(F("b0")), st.nonzero) is None
+    if x_done and _deg(g, "y") == 1 and ok_init and y1_init and check_bezout() and soundness(ts):
+        return True, f"{gy} is linear with {why}; Y1 (initial b K^2 != 0) fixes y from x; the row is sound"
+    return False, f"no certificate that {gy} vanishes at every solution"
+
+
+def _implied_nonzero(zeros: list, nonzero: list) -> list:
+    """Coefficients c of zero conditions z = c v + z0 (linear in v) with z0 nonzero on the stratum: c != 0 there
+    (c = 0 would make z = z0 != 0).  E.g. I6 = (p^2 + q^2) r - 4 p q with p q != 0 gives p^2 + q^2 != 0."""
+    out = []
+    for z in zeros:
+        for v in _ELIMINATE:
+            if _deg(z, v) == 1:
+                c0, c1 = _coeffs(z, v)
+                if _uncertified(c1, nonzero) is not None and _uncertified(c0, nonzero) is None:
+                    out.append(c1)
+    return out
+
+
+def _stratum_of(ts):
+    zeros = [_condition(c) for c in ts.zero]
+    nonzero = [_condition(c) for c in ts.nonzero]
+    return zeros, _Stratum(zeros, nonzero + _implied_nonzero(zeros, nonzero))
+
+
+def completeness_proof(ts) -> tuple[bool, list[str]]:
+    """Prove: at every point where the row applies, every solution of ES in its share lies in Zero(TS/T)."""
+    share = SHARE.get(ts.name, ALL)
+    log = [f"share: {'every solution' if share == ALL else 'the solutions with ' + share}"]
+    _, st = _stratum_of(ts)
+    if st.empty:
+        return True, log + ["no stratum points"]
+    okx, whyx = _x_complete(ts, st, share)
+    oky, whyy = _y_complete(ts, st, share)
+    log += [f"{'ok  ' if okx else 'FAIL'} x: {whyx}", f"{'ok  ' if oky else 'FAIL'} y: {whyy}"]
+    return okx and oky, log
+
+
+# -- Table 1 bounds: distinct complex solutions <= deg_x(f) * deg_y(g) on the stratum, with f not 0 there
+
+def _vanishes_on(c, st, zeros) -> bool:
+    v = st.vanishes(c)
+    if v is None:                                    # two stratum equations left: ideal membership (sympy)
+        v = _ideal_contains(zeros, [c], [])
+    return bool(v)
+
+
+def _degree_on(f, v, st, zeros) -> int:
+    cs = _coeffs(st.reduce(f), v)
+    while cs and _vanishes_on(cs[-1], st, zeros):
+        cs.pop()
+    return len(cs) - 1
+
+
+def bound_proof(ts) -> tuple[bool, list[str]]:
+    """The row's Table 1 bound holds: f is not identically 0 where the row applies, and bound >= dx * dy."""
+    if ts.bound is None:
+        return (FREE in ts.chain), ["a curve (a free variable): no bound"]
+    zeros, st = _stratum_of(ts)
+    if st.empty:
+        return True, ["no stratum points"]
+    fx, gy = ts.chain
+    if FREE in ts.chain:
+        return False, ["a free variable but a finite bound"]
+    f = F(fx)
+    dx, dy = _degree_on(f, "x", st, zeros), _degree_on(F(gy), "y", st, zeros)
+    fr = st.reduce_coefficients(f)
+    if any(_uncertified(c, st.nonzero) is None for c in _coeffs(fr, "x") if c != 0):
+        why = "a coefficient of f is nonzero on the stratum"
+    elif fx in ("R", "R8") and _uncertified(st.reduce(F("K")), st.nonzero) is None and check_k_line():
+        why = "K != 0 and r^4 R(p/r) = K^2: R is not 0"
+    elif fx in ("R", "R8") and "TS15" in ts.unless and check_r8() and check_common_factor_locus() \
+            and (fx == "R" or "K" in ts.zero):
+        why = "R = 0 identically is TS15's stratum, carved out"
+        if fx == "R8":
+            why += " (on K = 0, R8 = 0 forces R = 0)"
+    else:
+        return False, [f"no proof that {fx} is not identically 0 on the stratum"]
+    ok = dx >= 0 and ts.bound >= dx * dy
+    return ok, [f"deg_x {fx} <= {dx}, deg_y {gy} <= {dy}: at most {dx * dy} <= bound {ts.bound}; {why}"]
+
+
+def check_table1_bounds():
+    """Every row's bound is proven: at most deg_x(f) deg_y(g) distinct solutions, with f not 0 on the stratum."""
+    return all(bound_proof(ts)[0] for ts in TABLE)
+
+
 # ---- the registry ---------------------------------------------------------------------------------
 
 IDENTITIES = [check_es, check_resultant, check_quartic_irreducible, check_linear_combination, check_bezout,
               check_main_branch_lemma,
-              check_k_line, check_r8, check_cubic, check_b_zero, check_curve_locus, check_gram]
+              check_k_line, check_r8, check_cubic, check_b_zero, check_curve_locus, check_gram,
+              check_common_factor_locus, check_curve_is_a_line, check_case_split, check_table1_bounds]
+
+
+def _where(ts) -> str:
+    return " and ".join(filter(None, [" = ".join(ts.zero) + " = 0" if ts.zero else "",
+                                      ", ".join(ts.nonzero) + " != 0" if ts.nonzero else ""])) or "everywhere"
 
 
 def _sound_check(ts):
     def check():
         return soundness_proof(ts)[0]
     check.__name__ = f"sound:{ts.name}"
-    where = " and ".join(filter(None, [" = ".join(ts.zero) + " = 0" if ts.zero else "",
-                                       ", ".join(ts.nonzero) + " != 0" if ts.nonzero else ""])) or "everywhere"
     check.__doc__ = (f"{ts.name} (C{ts.component}, {ts.provenance}): Zero({{{', '.join(ts.chain)}}}) solves"
-                     f" p1 = p2 = 0 where {where} (exact pseudo-remainders, or the row family's lemma).")
-    check.row = ts
+                     f" p1 = p2 = 0 where {_where(ts)} (exact pseudo-remainders, or the row family's lemma).")
+    check.row, check.proof = ts, soundness_proof
+    return check
+
+
+def _complete_check(ts):
+    def check():
+        return completeness_proof(ts)[0]
+    check.__name__ = f"complete:{ts.name}"
+    share = SHARE.get(ts.name, ALL)
+    check.__doc__ = (f"{ts.name}: every solution of ES{'' if share == ALL else ' with ' + share} where {_where(ts)}"
+                     f"{' (unless ' + ', '.join(ts.unless) + ')' if ts.unless else ''} lies in"
+                     f" Zero({{{', '.join(ts.chain)}}}).")
+    check.row, check.proof = ts, completeness_proof
     return check
 
 
 CHECKS = {c.__name__: c for c in IDENTITIES}
 CHECKS.update({f"sound:{ts.name}": _sound_check(ts) for ts in TABLE})
+CHECKS.update({f"complete:{ts.name}": _complete_check(ts) for ts in TABLE})
 
 
 def check_names() -> list[tuple[str, str]]:
@@ -589,12 +961,14 @@ def check_names() -> list[tuple[str, str]]:
 
 
 def _resolve(only) -> list[str]:
-    """Check names from ``only`` (exact names; 'TS8' or 'sound_TS8' for 'sound:TS8'; 'es' for 'check_es')."""
+    """Check names from ``only`` (exact names; 'TS8' or 'sound_TS8' for 'sound:TS8', 'complete_TS8' for
+    'complete:TS8'; 'es' for 'check_es')."""
     if not only:
         return list(CHECKS)
     names, unknown = [], []
     for n in (s.strip() for s in only):
-        for cand in (n, f"check_{n}", f"sound:{n}", n.replace("sound_", "sound:", 1)):
+        for cand in (n, f"check_{n}", f"sound:{n}", n.replace("sound_", "sound:", 1),
+                     n.replace("complete_", "complete:", 1)):
             if cand in CHECKS:
                 names.append(cand)
                 break
@@ -615,11 +989,18 @@ def run_checks(verbose: bool = False, only=None) -> tuple[bool, str]:
     t0 = time.time()
     failed = []
     n_sets = sum(1 for nm in names if nm.startswith("sound:"))
+    n_complete = sum(1 for nm in names if nm.startswith("complete:"))
     for name in names:
         check = CHECKS[name]
         t1 = time.time()
         if hasattr(check, "row"):
-            ok, log = soundness_proof(check.row)
+            ok, log = check.proof(check.row)
+        elif check is check_case_split:
+            ok, log = case_split_proof()
+        elif check is check_table1_bounds:
+            proofs = [(ts.name, bound_proof(ts)) for ts in TABLE]
+            ok = all(pr[0] for _, pr in proofs)
+            log = [f"{'ok  ' if pr[0] else 'FAIL'} {nm}: {pr[1][0]}" for nm, pr in proofs]
         else:
             ok, log = check(), []
         if verbose:
@@ -631,7 +1012,8 @@ def run_checks(verbose: bool = False, only=None) -> tuple[bool, str]:
             failed.append(name)
     n = len(names)
     summary = (f"derive --check: {n - len(failed)}/{n} checks passed "
-               f"({n - n_sets} identities, {n_sets} sets sound) in {time.time() - t0:.1f} s")
+               f"({n - n_sets - n_complete} identities, {n_sets} sets sound, {n_complete} sets complete)"
+               f" in {time.time() - t0:.1f} s")
     if failed:
         summary += "; FAILED: " + ", ".join(failed)
     return not failed, summary

@@ -604,10 +604,18 @@ def _ts5(rep):
     rep.check("at p = 6/5, q = 8/5 (G = 0) the solutions form the line 4x + 3y - 5 (TS15), which contains the"
               " seed's single point (5/8, 5/6)", res.infinite and res.curves == ["4*x + 3*y - 5"]
               and 4 * sp.Rational(5, 8) + 3 * sp.Rational(5, 6) - 5 == 0)
+    R0 = sp.factor(sp.together(T("R").subs(subs).subs(q, 0)))
+    rep.show("R on the TS5 stratum at q = 0 (there a = 0, b = 1)", R0)
+    rep.check("at q = 0, R = 4 - p^2: a nonzero constant where G = p^2 - 4 != 0, so the seed's q x - 1 = -1 (no"
+              " solution) is right there", zero(R0 - (4 - p**2)))
     res0 = _solve(("1/2", "0", "0", "0", "1"))
-    rep.check("at q = 0 (a = 0, b = 1) the seed's q x - 1 = -1 gives no solution, and indeed there is none",
-              res0.n_complex == 0 and not res0.infinite)
-    rep.summary = "TS5 misses the curve of solutions at G = 0; q = 0 is harmless"
+    res2 = _solve(("2", "0", "0", "0", "1"))
+    rep.show("solve 1/2 0 0 0 1 / solve 2 0 0 0 1: solutions, curves",
+             ((res0.n_complex, res0.curves), (res2.n_complex, res2.curves)))
+    rep.check("e.g. solve 1/2 0 0 0 1 has no solution; but at q = 0, p = 2 (G = 0) R = 0 identically and"
+              " solve 2 0 0 0 1 has the line y = 1", res0.n_complex == 0 and not res0.infinite
+              and res2.infinite and res2.curves == ["y - 1"])
+    rep.summary = "TS5 misses the curve of solutions at G = 0 (also at q = 0, p = +-2); elsewhere q = 0 is harmless"
 
 
 @erratum("ts6_ts7_layout", "the blocks printed as TS6 and TS7",
@@ -835,8 +843,9 @@ EXCLUSIVITY_WITNESS = ("1", "5/4", "1", "1", "7/9")   # realizable, K = 0 (data/
 
 @erratum("exclusivity", "the components are mutually incompatible",
          "'C_i and C_j (i != j) are mutually incompatible, so for given p, q, r, a, b only one component applies'",
-         "false on K = 0: the quadratic branch (TS8 or TS10) and the line x = p/r (TS11) apply together;"
-         " the classifier reports [8, 10]; physical solutions can come from both")
+         "false on K = 0 with b r != 0: the quadratic branch (TS8 or TS10) and the line x = p/r (TS11) apply"
+         " together; the classifier reports [8, 10] (a0 != 0), [10] (a0 = 0: TS10 and TS11 are both C10) or [10, 15]"
+         " (a curve); physical solutions can come from both.  Also TS16 + TS17/TS18 and TS3 + TS19 overlap")
 def _exclusivity(rep):
     from .classify import classify
     c = classify(1, 1, 2, 2, 1)
@@ -852,11 +861,21 @@ def _exclusivity(rep):
              (res.components, by, res.realizable["realizable"]))
     rep.check("a realizable scene on K = 0 with 2 physical solutions from TS8 and 2 from TS11",
               res.realizable["realizable"] and by.get("TS8") == 2 and by.get("TS11") == 2 and len(res.solutions) == 4)
+    # what the classifier reports on the rest of K = 0 (and on the other overlaps of the table)
+    for pt, sets, comps, what in (
+            (("3/2", 1, "1/2", "1/15", "49/60"), ["TS10", "TS11"], [10], "K = a0 = 0: two sets, one component C10"),
+            ((-1, 1, 1, 1, 1), ["TS11", "TS15"], [10, 15], "R = 0 identically, r != 0: the line x = p/r and the curve"),
+            ((1, 1, 0, "3/7", "4/7"), ["TS4"], [4], "K = 0 with r = 0: one set (TS4, TS5, TS9, TS13 or TS15)"),
+            ((1, 2, 1, 1, 0), ["TS16", "TS17"], [14, 16], "b = 0, a = 1, q = 2, p = r: TS16 and the line x = 1")):
+        c_ = classify(*pt)
+        rep.show(f"classify{tuple(pt)}: sets, components", (c_.sets, c_.components))
+        rep.check(f"{what}: the classifier reports {comps}", c_.sets == sets and c_.components == comps)
     c2 = classify(4, 3, "3/2", 0, 1)
     rep.show("classify(4, 3, 3/2, 0, 1) (p r = 2 q, a = 0, b = 1): sets", c2.sets)
     rep.check("the table's own TS3 and TS19 also overlap, on M and Z together (p r = 2 q, a = 0, b = 1; not realizable)",
               c2.sets == ["TS3", "TS19"])
-    rep.summary = "not exclusive on K = 0 (and TS3, TS19 overlap where p r = 2 q, a = 0, b = 1)"
+    rep.summary = ("not exclusive on K = 0 with b r != 0: [8, 10], [10] or [10, 15] (and TS16 + TS17/TS18,"
+                   " TS3 + TS19 overlap)")
 
 
 def _added(rep, name, witness, generous_empty=True, curve=False):
@@ -1060,17 +1079,18 @@ def _phys_sym(rep):
          "at most 1: on p = q = 0 by the (x, y) -> (-x, -y) symmetry (physical_symmetry); on the non-realizable"
          " part r = +-2, q = +-p every solution has y = +-x, so v = (x -+ y)^2 = 0 or y = -x: none is physical")
 def _phys12(rep):
-    m = sp.Symbol("m")
+    # exact for every p, a, b (not only for generic values): the ideal (p1, p2, a0) at r = 2s, q = s p, saturated
+    # by b K (y - s x), is the unit ideal -- so at every point of that stratum with b K != 0 (TS12 needs both),
+    # every solution has y = s x.  (A lex basis over Q(p, m) would only show this for generic p, m.)
+    t = sp.Symbol("t_sat")
     for s in (1, -1):
-        sub = {r: 2 * s, q: s * p, a: m**2 / (m - s) ** 2, b: 1 / (m - s) ** 2}
-        vals = {k: sp.cancel(v) for k, v in sub.items()}
-        rep.check(f"r = {2 * s}, q = {s}p, a = m^2 b, b = 1/(m - {s})^2 parametrises a0 = 0 there",
-                  sp.cancel(T("a0").subs(vals)) == 0)
-        G = sp.groebner([sp.numer(sp.together(P1.subs(vals))), sp.numer(sp.together(P2.subs(vals)))], y, x,
-                        order="lex")
-        rep.show(f"lex Groebner basis of ES at r = {2 * s} (y > x)", [sp.factor(g) for g in G.exprs])
-        rep.check(f"it contains y - {s}x: every solution has y = {s}x",
-                  any(zero(g - (y - s * x)) or zero(g + (y - s * x)) for g in G.exprs))
+        sub = {r: 2 * s, q: s * p}
+        f1, f2, a0_, K_ = (sp.expand(e.subs(sub)) for e in (P1, P2, T("a0"), T("K")))
+        rep.check(f"a5 = 0 identically at r = {2 * s}, q = {s}p (TS12's part where p r = 2q, r = {2 * s})",
+                  zero(T("a5").subs(sub)))
+        G = sp.groebner([f1, f2, a0_, 1 - t * b * K_ * (y - s * x)], t, x, y, a, b, p, order="grevlex")
+        rep.show(f"Groebner basis of (p1, p2, a0) : (b K (y - {s}x))^oo at r = {2 * s}, q = {s}p", G.exprs)
+        rep.check(f"it is (1): every solution there with b K != 0 has y = {s}x", G.exprs == [1])
     rep.check("r = 2: v = x^2 + y^2 - 2xy = (x - y)^2 = 0 at y = x; r = -2: y = -x, so x, y > 0 is impossible",
               zero((x**2 + y**2 - 2 * x * y).subs(y, x)))
     res = _solve(ADDED_WITNESSES["TS12"])

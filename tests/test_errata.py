@@ -79,3 +79,19 @@ def test_a0_fails_if_table_takes_the_printed_a0(drifted):
 def test_i6_fails_with_the_printed_reading(drifted):
     drifted("I6", "r*p - 4*p*q + r*q**2")
     assert not errata.run("i6_reading").verdict
+
+
+def test_claims_are_no_stronger_than_their_computations():
+    """Claims the review tightened: each is backed by a check of exactly that strength."""
+    def labels(name):
+        rep = errata.run(name)
+        assert rep.verdict, rep.text()
+        return [label for label, _ in rep.checks]
+    # TS5 at q = 0 is harmless only where G != 0; at q = 0, p = +-2 there is a curve
+    ts5 = labels("ts5_x_equation")
+    assert any("G = p^2 - 4 != 0" in lb for lb in ts5) and any("line y = 1" in lb for lb in ts5)
+    # on K = 0 the classifier reports [8, 10], [10] or [10, 15], not always [8, 10]
+    exc = labels("exclusivity")
+    assert any("reports [10]" in lb for lb in exc) and any("reports [10, 15]" in lb for lb in exc)
+    # TS12's r = +-2 part: y = +-x for every p, a, b (saturation to the unit ideal), not only generically
+    assert sum("it is (1)" in lb for lb in labels("physical_ts12")) == 2
