@@ -24,9 +24,14 @@ def _decimal_bound(value) -> str:
 def _solve_scene(obj, digits: int) -> dict:
     from .geometry import scene
     from .pose import solve_scene
-    if "world" not in obj:
+    if obj.get("world") is None:
         raise InputError("missing key: world")
-    args = {k: exact_value(obj[k], k, nested=True) for k in SCENE_KEYS if k in obj}
+    given = {k: obj[k] for k in SCENE_KEYS if obj.get(k) is not None}     # null counts as absent
+    for k, v in given.items():
+        if not isinstance(v, list):
+            shown = str(v) if isinstance(v, str) and type(v) is not str else json.dumps(v)   # a JSON number token
+            raise InputError(f"{k}: expected a list of rows, got {shown}")
+    args = {k: exact_value(v, k, nested=True) for k, v in given.items()}
     s = scene(args.pop("world"), args.pop("bearings", None), pixels=args.pop("pixels", None), K=args.pop("K", None))
     res = solve_scene(s, digits)
     return {

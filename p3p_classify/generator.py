@@ -201,7 +201,7 @@ def _approx_unit(m):
     """A rational unit vector close to m/|m| (inverse stereographic projection)."""
     from .geometry import _near_rational
     from flint import arb
-    n = sum(arb(c) ** 2 for c in m).sqrt()
+    n = sum(arb(c) * arb(c) for c in m).sqrt()
     u = [arb(c) / n for c in m]
     pole = -1 if u[2] >= 0 else 1
     den = 1 - pole * u[2]

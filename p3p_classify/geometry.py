@@ -27,10 +27,9 @@ Exactness is never hidden:
 from __future__ import annotations
 
 import itertools
-import math
 from dataclasses import dataclass, field
 
-from flint import arb, fmpq, fmpz
+from flint import arb, fmpq
 
 from . import linalg as la
 from .algebraic import precision
@@ -39,7 +38,7 @@ from .numbers import InputError, to_rational
 from .polynomials import condition_value, full_polynomial
 
 __all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo", "DEFAULT_ANGLE_TOL",
-           "exact_vanishing", "squarefree_part", "circumcircle", "danger_cylinder_distance"]
+           "exact_vanishing", "circumcircle", "danger_cylinder_distance"]
 
 DEFAULT_ANGLE_TOL = fmpq(1, 10**30)   # radians, for rationalised bearings
 NAMES = "ABCD"
@@ -73,18 +72,50 @@ def unit_from_stereo(s: fmpq, t: fmpq, pole: int = -1):
 
 def _rows(value, what: str, width: int, counts) -> list[tuple]:
     """Validate a list / array of rows of ``width`` exact numbers, ``counts`` rows allowed."""
+    expected = f"{what}: expected {' or '.join(map(str, counts))} rows of {width} coordinates"
+    if isinstance(value, (str, bytes)) or getattr(value, "ndim", 1) == 0:
+        raise GeometryError(f"{expected}, got {_describe(value)}")
     try:
-        rows = [list(row) for row in value]
+        value = list(value)
     except TypeError:
-        raise GeometryError(f"{what}: expected a list of {width}-vectors, got {type(value).__name__}") from None
-    if len(rows) not in counts:
-        raise GeometryError(f"{what}: expected {' or '.join(map(str, counts))} rows, got {len(rows)}")
+        raise GeometryError(f"{expected}, got {_describe(value)}") from None
+    if len(value) not in counts:
+        raise GeometryError(f"{expected}, got {len(value)} rows")
+    rows = []
+    for i, row in enumerate(value):
+        if isinstance(row, (str, bytes)) or getattr(row, "ndim", 1) == 0:
+            raise GeometryError(f"{what}[{i}]: expected {width} coordinates, got {_describe(row)}"
+                                + (" (a flat list? give one row per point)" if not isinstance(row, (str, bytes)) else ""))
+        try:
+            rows.append(list(row))
+        except TypeError:
+            raise GeometryError(f"{what}[{i}]: expected {width} coordinates, got {_describe(row)}"
+                                " (a flat list? give one row per point)") from None
     out = []
     for i, row in enumerate(rows):
         if len(row) != width:
             raise GeometryError(f"{what}[{i}]: expected {width} coordinates, got {len(row)}")
-        out.append(tuple(to_rational(v, f"{what}[{i}][{j}]") for j, v in enumerate(row)))
+        out.append(tuple(_number(v, f"{what}[{i}][{j}]") for j, v in enumerate(row)))
     return out
+
+
+def _number(value, where: str) -> fmpq:
+    """An exact coordinate; numpy's long double too, read as the exact binary value it holds."""
+    if type(value).__name__ in ("longdouble", "float128", "float96"):
+        try:
+            num, den = value.as_integer_ratio()
+        except (OverflowError, ValueError):
+            raise InputError(f"not a finite number: {value!r} (for {where})") from None
+        return fmpq(num, den)
+    return to_rational(value, where)
+
+
+def _describe(value) -> str:
+    if isinstance(value, (str, bytes)):
+        return f"the string {value!r}"
+    if getattr(value, "ndim", None) == 0 or isinstance(value, (int, float, fmpq)) or hasattr(value, "__float__"):
+        return f"the number {value}"
+    return f"a {type(value).__name__}"
 
 
 def _check_world(world):
@@ -156,7 +187,7 @@ def _rationalise(f, tol: fmpq):
     approximations (continued fractions, so denominators stay near sqrt(1/tol)); the
     angle to the result is then bounded in ball arithmetic, and tightened if needed.
     """
-    bits = int(math.ceil(-math.log2(float(tol)))) + 4
+    bits = max(int(tol.q).bit_length() - int(tol.p).bit_length() + 1, 1) + 4    # 2^-bits < tol
     while True:
         prec = 2 * bits + 64
         with precision(prec):
@@ -167,7 +198,8 @@ def _rationalise(f, tol: fmpq):
             den = 1 - pole * u[2]
             st = [_near_rational(c / den, bits // 2 + 2) for c in (u[0], u[1])]
             w = unit_from_stereo(st[0], st[1], pole)
-            chord = sum((arb(wc) - uc) ** 2 for wc, uc in zip(w, u)).sqrt()
+            # x * x, not x ** 2: python-flint's arb power is NaN on a ball that contains 0
+            chord = arb(_upper(sum((arb(wc) - uc) * (arb(wc) - uc) for wc, uc in zip(w, u)))).sqrt()
             upper = _upper(2 * (chord / 2).asin())
         if upper <= tol:
             return w, upper
@@ -200,22 +232,43 @@ def _upper(x: arb) -> fmpq:
     return arb_interval(x)[1]
 
 
-def squarefree_part(value: fmpq) -> tuple[int, fmpq]:
-    """(s, m) with value = m^2 * s, s a squarefree integer (sign kept in s), m rational > 0.
+def _radicals(norms2) -> dict:
+    """sqrt(N_A^e0 N_B^e1 N_C^e2) for e in {0,1}^3 as (key, m): m * sqrt(prod of basis[key]).
 
-    >>> squarefree_part(fmpq(8, 3))
-    (6, 2/3)
+    The basis is built greedily from the N_i: N_i joins it unless N_i times some product of
+    earlier basis elements is a rational square (then sqrt N_i is a rational multiple of that
+    product's root).  So no nonempty product of basis elements is a square, and the roots of
+    the 2^k products are linearly independent over Q.  Only exact square tests (isqrt), no
+    integer factorisation: float inputs have numerators of hundreds of bits.
     """
-    value = fmpq(value)
-    if value == 0:
-        return 0, fmpq(0)
-    n = value.p * value.q                       # value = n / q^2
-    s, m = (-1 if n < 0 else 1), fmpz(1)
-    for prime, e in abs(n).factor():
-        m *= prime ** (e // 2)
-        if e % 2:
-            s *= prime
-    return int(s), fmpq(m, value.q)
+    basis, reps = [], []
+    for n in norms2:
+        rep = None
+        for size in range(len(basis) + 1):
+            for sub in itertools.combinations(range(len(basis)), size):
+                prod = fmpq(1)
+                for k in sub:
+                    prod *= basis[k]
+                root = rational_sqrt(n * prod)
+                if root is not None:            # sqrt n = root / sqrt(prod) = (root / prod) sqrt(prod)
+                    rep = (frozenset(sub), root / prod)
+                    break
+            if rep is not None:
+                break
+        if rep is None:
+            basis.append(fmpq(n))
+            rep = (frozenset((len(basis) - 1,)), fmpq(1))
+        reps.append(rep)
+    out = {}
+    for e in itertools.product((0, 1), repeat=len(reps)):
+        key, mult = frozenset(), fmpq(1)
+        for use, (k, m) in zip(e, reps):
+            if use:
+                for i in key & k:               # sqrt(b) * sqrt(b) = b
+                    mult *= basis[i]
+                key, mult = key ^ k, mult * m
+        out[e] = (key, mult)
+    return out
 
 
 def exact_vanishing(bearing_products, norms2, a, b, names=CONDITIONS) -> list[str]:
@@ -223,17 +276,18 @@ def exact_vanishing(bearing_products, norms2, a, b, names=CONDITIONS) -> list[st
 
     ``bearing_products`` = (P, Q, R) = 2 (f_B.f_C, f_A.f_C, f_A.f_B) and ``norms2`` =
     (N_A, N_B, N_C), all rational: the parameters of rational bearings of any length.
-    Exact: each condition becomes an element of Q(sqrt N_A, sqrt N_B, sqrt N_C); square
-    roots of distinct squarefree integers are linearly independent over Q, so it is zero
-    exactly when its coefficient at every squarefree radical is zero.
+    Exact: each condition becomes an element of Q(sqrt N_A, sqrt N_B, sqrt N_C), written on a
+    basis of radicals that are linearly independent over Q (:func:`_radicals`), so it is zero
+    exactly when its coefficient at every basis radical is zero.
+
+    >>> # norms 2, 3, 8: p = 2/sqrt(24) and r = 1/sqrt(6) are equal, q = 0
+    >>> exact_vanishing((2, 0, 1), (fmpq(2), fmpq(3), fmpq(8)), fmpq(1), fmpq(1), names=("p", "q", "pmr"))
+    ['q', 'pmr']
     """
     NA, NB, NC = norms2
     P, Q, R = bearing_products
     scaled = (P / (NB * NC), Q / (NA * NC), R / (NA * NB))   # p = scaled_p * sqrt(NB) sqrt(NC), ...
-    radicals = {}
-    for e in itertools.product((0, 1), repeat=3):
-        prod = NA ** e[0] * NB ** e[1] * NC ** e[2]
-        radicals[e] = squarefree_part(prod)
+    radicals = _radicals(norms2)
     out = []
     for name in names:
         if name in ("a", "b"):
@@ -241,7 +295,7 @@ def exact_vanishing(bearing_products, norms2, a, b, names=CONDITIONS) -> list[st
                 out.append(name)
             continue
         poly = full_polynomial(name)
-        buckets: dict[int, fmpq] = {}
+        buckets: dict[frozenset, fmpq] = {}
         for exps, coeff in poly.to_dict().items():
             i, j, k, ea, eb = exps[:5]
             ealpha, ebeta, egamma = j + k, i + k, i + j        # powers of sqrt N_A, sqrt N_B, sqrt N_C
@@ -287,6 +341,9 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
     length), or ``pixels`` (n x 2) with a camera matrix ``K`` (3 x 3).  Raises
     :class:`GeometryError` with a specific message on bad input.
     """
+    tol = to_rational(angle_tol, "angle_tol")
+    if not 0 < tol < 1:
+        raise GeometryError(f"angle_tol must lie strictly between 0 and 1 radian, got {tol}")
     W = _rows(world, "world", 3, (3, 4))
     _check_world(W)
     n = len(W)
@@ -318,7 +375,7 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
         bound, which = fmpq(0), []
         for i in range(3):
             if rational_sqrt(N[i]) is None:
-                used[i], err = _rationalise(F[i], fmpq(angle_tol))
+                used[i], err = _rationalise(F[i], tol)
                 N[i] = fmpq(1)
                 bound = max(bound, err)
                 which.append(NAMES[i])

@@ -13,20 +13,22 @@ arithmetic when the depths and unit bearings are rational (scenes from
 >>> s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [1, 2, 3]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]])
 >>> res = solve_scene(s)                  # camera at the origin, R = I, t = 0
 >>> [pose.depths[:3] for pose in res.poses]
-[(4, 7/5, 5), (4, 5, 5), (4, 5, 7/5)]
->>> res.selected, res.poses[1].R == ((1, 0, 0), (0, 1, 0), (0, 0, 1)), res.poses[1].multiplicity
-(1, True, 2)
+[(4, 7/5, 5), (4, 5, 7/5), (4, 5, 5)]
+>>> res.selected, res.poses[2].R == ((1, 0, 0), (0, 1, 0), (0, 0, 1)), res.poses[2].multiplicity
+(2, True, 2)
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
 from decimal import Decimal, localcontext
+from functools import cmp_to_key
 
-from flint import arb, fmpq
+from flint import acb, arb, fmpq, fmpq_poly
 
 from . import linalg as la
-from .algebraic import arb_interval, ball_to_decimal, precision
+from .algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
+                        primitive, select_root)
 from .geometry import Scene, rational_sqrt
 from .solve import SolveResult, solve_point
 
@@ -167,7 +169,11 @@ def _ball_depths(s: Scene, pt, prec: int):
 
 
 def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
-    """A pose for every physical solution, sorted by |OA| then |OB|, tight to ``digits``."""
+    """A pose for every physical solution, sorted by |OA|, then |OB| (then |OC|), tight to ``digits``.
+
+    The order is decided exactly (:func:`_compare_poses`): poses with equal |OA| are ordered
+    by |OB| even when |OA| is irrational.
+    """
     out = []
     for pt in result.solutions:
         depths = _exact_depths(s, pt)
@@ -179,15 +185,85 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
                 break
             prec *= 2
         out.append(pose)
-    out.sort(key=lambda ps: tuple(_mid(d) for d in ps.depths[:2]))
+    out.sort(key=cmp_to_key(lambda u, v: _compare_poses(s, u, v)))
     return out
 
 
-def _mid(v):
-    if isinstance(v, fmpq):
-        return v
-    lo, hi = arb_interval(v)
-    return (lo + hi) / 2
+# ---- exact order of poses ---------------------------------------------------------------------------
+
+_XYT = None
+
+
+def _xyt():
+    global _XYT
+    if _XYT is None:
+        from flint import fmpq_mpoly_ctx
+        _XYT = fmpq_mpoly_ctx.get(("x", "y", "T"), "lex")
+    return _XYT
+
+
+def _squared_depth(s: Scene, pose: Pose, k: int) -> AlgebraicNumber:
+    """|OA|^2, |OB|^2 or |OC|^2 (k = 0, 1, 2) of a pose as an exact algebraic number.
+
+    depth_k^2 = c'^2 w_k^2 / v with w = (x, y, 1) and v = x^2 + y^2 - r x y.  Rational when x
+    and y are; otherwise T = depth_k^2 is a root of Res_x(phi(x), Res_y(T v - c'^2 w_k^2, G))
+    (G: y - h(x), or the quadratic of y over Q(x)), and the root is picked by its ball.
+    """
+    pt, c2, r = pose.solution, s.c2, s.params[2]
+    d = pose.depths[k]
+    if isinstance(d, fmpq):
+        return _rational_number(d * d)
+    x, y = pt.x.rational, pt.y.rational if pt.x.rational is not None else None
+    if x is not None and y is not None:
+        return _rational_number(c2 * (x, y, 1)[k] ** 2 / (x * x + y * y - r * x * y))
+    ctx_ = _xyt()
+    X, Y, T = ctx_.gens()
+    lift = lambda poly: sum((c * X ** i for i, c in enumerate(poly.coeffs()) if c != 0), ctx_.from_dict({}))  # noqa: E731
+    F = T * (X * X + Y * Y - r * X * Y) - c2 * (X, Y, ctx_.from_dict({(0, 0, 0): 1}))[k] ** 2
+    if pt.y_of_x is not None:
+        G = Y - lift(pt.y_of_x)
+    else:
+        c2q, c1q, c0q = pt.quadratic                   # c2q y^2 + c1q y + c0q
+        G = lift(c2q) * Y * Y + lift(c1q) * Y + lift(c0q)
+    res = F.resultant(G, "y").resultant(lift(pt.phi), "x")
+    dense = [fmpq(0)] * (res.degrees()[2] + 1)
+    for (_, _, j), v in res.to_dict().items():
+        dense[j] = v
+    poly = fmpq_poly(dense)
+    if poly == 0:
+        raise ArithmeticError("could not eliminate a squared depth")
+
+    def enclosure(prec):
+        with precision(prec):
+            db = _ball_depths(s, pt, prec)[k]
+            return acb(db * db)
+    return select_root([f for f, _ in factor_over_q(poly)], enclosure)
+
+
+def _rational_number(v: fmpq) -> AlgebraicNumber:
+    return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC)
+
+
+def _compare_poses(s: Scene, u: Pose, v: Pose) -> int:
+    """Exact order of two poses by |OA|, then |OB|, then |OC| (distinct poses differ in some depth).
+
+    Disjoint balls decide at once; otherwise the squared depths are compared as exact
+    algebraic numbers (equal depths are proven equal, never assumed from overlapping balls).
+    """
+    for k in range(3):
+        a, b = u.depths[k], v.depths[k]
+        if isinstance(a, fmpq) and isinstance(b, fmpq):
+            c = (a > b) - (a < b)
+        else:
+            a, b = (arb(w) if isinstance(w, fmpq) else w for w in (a, b))
+            if a < b:
+                return -1
+            if a > b:
+                return 1
+            c = compare_real(_squared_depth(s, u, k), _squared_depth(s, v, k))
+        if c:
+            return c
+    return 0
 
 
 @dataclass

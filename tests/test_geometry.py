@@ -3,6 +3,7 @@ import json
 import random
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -97,7 +98,7 @@ def test_fourth_point_exact_ambiguity_is_reported():
 def test_fourth_point_selects_exactly_when_it_matches():
     s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [1, 2, 3]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]])
     res = solve_scene(s)
-    assert res.selected == 1 and res.selection == {"exact_matches": [1], "method": "exact", "ambiguous": False}
+    assert res.selected == 2 and res.selection == {"exact_matches": [2], "method": "exact", "ambiguous": False}
 
 
 def test_rationalisation_reports_lost_degeneracy():
@@ -136,7 +137,12 @@ def test_coplanar_rays_are_flagged_and_solved():
     ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], None, {"pixels": [[1, 2], [3, 4], [5, 6]], "K": [[1, 0, 0], [0, 1, 0], [0, 0, 0]]},
      "singular"),
     ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], None, {}, "either bearings"),
-    (5, [[0, 0, 1]], {}, "expected a list"),
+    (5, [[0, 0, 1]], {}, "expected 3 or 4 rows of 3 coordinates, got the number 5"),
+    ([0, 0, 0, 1, 0, 0, 0, 1, 0], [[0, 0, 1]], {}, "got 9 rows"),
+    ("abc", [[0, 0, 1]], {}, "got the string 'abc'"),
+    (np.arange(12), [[0, 0, 1]] * 4, {}, "got 12 rows"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], np.ones((3, 2)), {}, r"bearings\[0\]: expected 3 coordinates, got 2"),
+    ([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 1, 1], [1, 0, 1]], {"angle_tol": 0}, "angle_tol must lie"),
 ])
 def test_bad_geometry_gets_a_specific_error(world, bearings, kw, message):
     with pytest.raises(InputError, match=message):
@@ -198,3 +204,43 @@ def test_generate_then_pose_batch_round_trip(tmp_path):
 def test_generate_unknown_kind_fails_cleanly():
     out = _run("generate", "--kind", "nonsense")
     assert out.returncode != 0 and "invalid choice" in out.stderr
+
+
+def test_exact_vanishing_needs_no_factorisation():
+    # |f_C|^2 = P Q with 90-bit primes P, Q: factoring it took ~10 s (pixels + K as floats: seconds per scene)
+    u, v = 1110475872764779108271440706, 547118704554314227188261125
+    t0 = time.perf_counter()
+    s = scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 3, 4], [u, v, 0]])
+    assert time.perf_counter() - t0 < 2
+    assert "q" in s.rationalised["input_vanishing"] and "q" in s.rationalised["strata_lost"]
+
+
+def test_exact_vanishing_uses_independent_radicals():
+    # norms 2, 3, 8 (sqrt 8 = 2 sqrt 2): p = 2/sqrt(24) = r = 1/sqrt(6) exactly; p + r and q do not vanish
+    from p3p_classify.geometry import exact_vanishing
+    got = exact_vanishing((2, 1, 1), (fmpq(2), fmpq(3), fmpq(8)), fmpq(1), fmpq(1), names=("pmr", "ppr", "q"))
+    assert got == ["pmr"]
+
+
+def test_rationalising_a_tiny_coordinate():
+    # the chord ball to the rationalised bearing straddles 0 (x ** 2 of such a ball is NaN in python-flint)
+    s = scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 1, 1], [1, 0, fmpq(1, 10**400)]])
+    assert s.rationalised["max_angle_rad"] <= fmpq(1, 10**30) and s.bearings[2] == (1, 0, 0)
+
+
+def test_long_double_is_read_exactly():
+    x = np.longdouble(1) / 3
+    s = scene([[0, 0, 0], [1, 0, 0], [x, 1, 0]], [[0, 0, 1], [0, 3, 4], [3, 0, 4]])
+    num, den = x.as_integer_ratio()
+    assert s.world[2][0] == fmpq(num, den)
+
+
+def test_equal_irrational_depths_are_ordered_by_the_next_depth():
+    # mirror-symmetric scene: poses (X, Y, Z) and (X, Z, Y) share an irrational |OA|; ball noise used to order them
+    from p3p_classify.geometry import unit_from_stereo
+    uB, uC = unit_from_stereo(fmpq(1, 5), fmpq(1, 6)), unit_from_stereo(fmpq(1, 5), fmpq(-1, 6))
+    s = scene([[0, 0, 0], [1, 1, 0], [1, -1, 0]], [[0, 0, 1], uB, uC])
+    res = solve_scene(s, digits=15)
+    assert len(res.poses) == 2 and not any(p.exact for p in res.poses)
+    (a, b) = (p.depths for p in res.poses)
+    assert a[0].overlaps(b[0]) and a[1] < b[1]
