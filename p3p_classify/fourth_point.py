@@ -7,9 +7,12 @@
    with Z^2 = c'^2/v, R D + t = Z L(x, y) + Z^2 Qv(x, y), so with U = L x d and
    W = Qv x d the match is U + Z W = 0, i.e. U x W = 0, v |U|^2 = c'^2 |W|^2 and
    U.W <= 0 (or U = W = 0), plus (R D + t).d > 0; each is an exact polynomial test.
+   This needs rational unit bearings, or bearings whose norms share one square class
+   (u_i = u'_i / sqrt(N) with u'_i rational): then Z' = Z / sqrt(N) takes the place of Z
+   and the norm test reads N v |U|^2 = c'^2 |W|^2.
 2. **Residuals.**  Without an exact match (measured data) the angle between R D + t
-   and d is computed for every pose in certified ball arithmetic; the smallest is
-   selected once its ball separates from the others.  Two exact matches, or residuals
+   and d is computed for every pose in certified ball arithmetic (the poses recomputed at
+   each working precision); the smallest is selected once its ball separates from the others.  Two exact matches, or residuals
    that do not separate at 2^-MAX_PREC, mean D cannot disambiguate: ``selected`` is None.
 """
 from __future__ import annotations
@@ -36,12 +39,7 @@ def _prediction_cache(pose):
     return pose.camera_points[3]
 
 
-def _units_rational(s: Scene):
-    units = [s.unit_bearing(i, 64) for i in range(3)]
-    return units if all(isinstance(c, fmpq) for u in units for c in u) else None
-
-
-def _exact_match_algebraic(pose, s: Scene, d, units) -> bool:
+def _exact_match_algebraic(pose, s: Scene, d, units, N) -> bool:
     x, y = XY.gens()
     uA, uB, uC = ([XY.from_dict({}) + c for c in u] for u in units)
     A, B, C, D = s.world
@@ -60,7 +58,7 @@ def _exact_match_algebraic(pose, s: Scene, d, units) -> bool:
     if all(zero(c) for c in W):
         ok = all(zero(c) for c in U)
     else:
-        ok = (all(zero(c) for c in la.cross(U, W)) and zero(v * la.norm2(U) - s.c2 * la.norm2(W))
+        ok = (all(zero(c) for c in la.cross(U, W)) and zero(N * v * la.norm2(U) - s.c2 * la.norm2(W))
               and pt.sign(in_y(la.dot(U, W))) <= 0)
     return ok and _dot_sign(pose, d) > 0
 
@@ -82,13 +80,22 @@ def _may_match(pose, d) -> bool:
     return all(v.contains(0) for v in c)
 
 
-def _residual(pose, d, prec: int):
-    """Certified angle (radians) between R D + t and d."""
+def _prediction(s: Scene, pose, prec: int):
+    """R D + t of the pose, exact or as balls recomputed at ``prec`` bits."""
+    if pose.exact or prec <= 128:
+        return _prediction_cache(pose)
+    from .pose import _pose_at
+    return _pose_at(s, pose.solution, prec).camera_points[3]
+
+
+def _residual(pred, d, prec: int):
+    """Certified angle (radians) between the prediction R D + t and d."""
     with precision(prec):
-        pred = tuple(arb(v) if isinstance(v, fmpq) else v for v in _prediction_cache(pose))
+        pred = tuple(arb(v) if isinstance(v, fmpq) else v for v in pred)
         db = tuple(arb(v) for v in d)
         c = la.cross(pred, db)
-        return arb.atan2(la.norm2(c).sqrt(), la.dot(pred, db))
+        # a ball of |c|^2 that reaches below 0 (residual near 0) would give a NaN root
+        return arb.atan2(la.norm2(c).nonnegative_part().sqrt(), la.dot(pred, db))
 
 
 def select(s: Scene, poses: list) -> tuple[int | None, dict]:
@@ -102,8 +109,8 @@ def select(s: Scene, poses: list) -> tuple[int | None, dict]:
         elif not _may_match(pose, d):
             ok = False
         else:
-            units = units or _units_rational(s)
-            ok = units is not None and _exact_match_algebraic(pose, s, d, units)
+            units = units or s.scaled_units() or ()
+            ok = bool(units) and _exact_match_algebraic(pose, s, d, *units)
         if ok:
             matches.append(i)
     report = {"exact_matches": matches}
@@ -116,7 +123,7 @@ def select(s: Scene, poses: list) -> tuple[int | None, dict]:
         return None, report
     prec = 128
     while True:
-        res = [_residual(pose, d, prec) for pose in poses]
+        res = [_residual(_prediction(s, pose, prec), d, prec) for pose in poses]
         order = sorted(range(len(res)), key=lambda i: res[i].mid())
         best = order[0]
         separated = all(res[best] < res[j] for j in order[1:])

@@ -17,8 +17,13 @@ exact rationals.  Kinds:
   :data:`STRATA`): bearing constraints are built in (orthogonal or coplanar
   bearings from the columns of a rational rotation), and the remaining conditions
   on the depth ratios x = X/Z, y = Y/Z are solved exactly for rational roots;
+  ``a0=0`` has its own construction (:func:`_a0`: the angle AOB equals the angle ACB);
 * ``perturb=eps`` moves C along its ray by the factor 1 + eps, giving exact scenes at
   a chosen distance from any of these strata (near-degenerate families).
+
+Candidates that are not fair samples of their kind are rejected (:func:`_faithful`): two
+parallel bearings, an unintended curve of solutions or unintended coplanar rays, and for
+``generic`` and ``danger-cylinder`` any vanishing condition of the table.
 
 A record is ``{"kind", "world": 4 points, "bearings": 4 rational unit bearings,
 "truth": {"R", "t", "depths", "params", "components", "infinite", "solutions", "true_index"}}``
@@ -42,10 +47,11 @@ from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from . import linalg as la
 from .algebraic import ball_to_decimal
+from .decomposition import CONDITIONS
 from .geometry import GeometryError, danger_cylinder_distance, rational_sqrt, scene, unit_from_stereo
 from .polynomials import condition_value, full_polynomial
 
-__all__ = ["generate", "cayley", "KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
+__all__ = ["generate", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
 
 
 class GenerationFailed(RuntimeError):
@@ -133,6 +139,9 @@ UNREACHABLE = {
 }
 
 KINDS = ("generic", "danger-cylinder", "circumcircle") + tuple(STRATA)
+
+# kinds whose scenes are a curve of solutions (no isolated true pose)
+CURVE_KINDS = ("circumcircle", "coplanar rays,K=0")
 
 _XY = fmpq_mpoly_ctx.get(("x", "y"), "lex")
 
@@ -229,8 +238,12 @@ def _finish(kind, units, depths, rng, perturb=None, extra=None):
         sc = scene(world, units)
     except GeometryError:
         return None
+    if not _faithful(kind, sc):
+        return None
     from .pose import solve_scene
     res = solve_scene(sc)
+    if res.infinite and kind not in CURVE_KINDS:
+        return None                          # fell onto a curve stratum: not a scene of this kind
     truth = None
     for i, pose in enumerate(res.poses):
         if pose.exact and pose.R == R and la.sub(pose.t, t) == (0, 0, 0):
@@ -257,6 +270,22 @@ def _finish(kind, units, depths, rng, perturb=None, extra=None):
     return rec
 
 
+def _faithful(kind, sc) -> bool:
+    """Is the scene a fair sample of its kind, not of a deeper degenerate stratum by accident?
+
+    No kind wants two bearings on one line (the camera on the line through two points);
+    ``generic`` and ``danger-cylinder`` scenes satisfy no condition of the table, and only
+    the coplanar kinds (and the circumcircle) have coplanar rays.
+    """
+    if any("parallel" in f for f in sc.flags):
+        return False
+    if kind in ("generic", "danger-cylinder"):
+        return not any(condition_value(n, sc.params) == 0 for n in CONDITIONS)
+    if kind in STRATA and "coplanar" not in kind:
+        return condition_value("G", sc.params) != 0
+    return True
+
+
 def _exact_solution(pt) -> dict:
     """A rational coordinate as "n/d"; an irrational one as its polynomial and isolating interval."""
     from .report import _exact
@@ -273,6 +302,35 @@ def _stratum(kind, rng, perturb):
         return None
     z = _rat(rng, 2, 8)
     return _finish(kind, units, (ratios[0] * z, ratios[1] * z, z), rng, perturb)
+
+
+def _a0(rng, perturb):
+    """a0 = (a + b - 1)^2 - r^2 a b = 0: the angle AOB equals the angle ACB of the world triangle.
+
+    In the camera frame A = X u_A, B = Y u_B with rational cos and sin of the angle AOB and |AB|
+    rational; C is the camera centre O rotated about the line AB (Cayley rotation about B - A),
+    so the triangle ABC is congruent to ABO and sees AB at the same angle.  The rotation
+    parameter makes |OC| rational, so u_C is a rational unit vector.
+    """
+    c1, c2, _ = _frame(rng)
+    co, si = _cos_sin(rng)
+    si = abs(si)
+    if co * si == 0:
+        return None
+    uA, uB = c1, la.add(la.scale(co, c1), la.scale(si, c2))
+    Y, m = _rat(rng, 2, 8), _rat(rng, 0.2, 0.9, 20)
+    X = Y * co + Y * si * (1 - m * m) / (2 * m)           # then |AB| = Y sin (1 + m^2) / (2 m)
+    if X <= 0:
+        return None
+    c = Y * si * (1 + m * m) / (2 * m)
+    n = _rat(rng, 0.2, 0.9, 20)
+    w = la.scale((1 - n * n) / (2 * n * c), la.sub(la.scale(Y, uB), la.scale(X, uA)))   # |w| = (1 - n^2) / (2 n)
+    PA = la.scale(X, uA)
+    C = la.sub(PA, la.matvec(cayley(w), PA))               # O = 0 rotated about the line AB
+    Z = rational_sqrt(la.norm2(C))
+    if not Z:
+        raise AssertionError("a0 construction lost rationality")
+    return _finish("a0=0", [uA, uB, la.scale(1 / Z, C)], (X, Y, Z), rng, perturb)
 
 
 def _generic(rng, perturb):
@@ -353,6 +411,8 @@ def generate(kind: str, rng: _random.Random | None = None, perturb=None, attempt
             rec = _danger(rng, perturb)
         elif kind == "circumcircle":
             rec = _cylinder("circumcircle", rng, perturb, on_circle=True)
+        elif kind == "a0=0":
+            rec = _a0(rng, perturb)
         else:
             rec = _stratum(kind, rng, perturb)
         if rec is not None:

@@ -169,6 +169,18 @@ class Scene:
         """c'^2 = |AB|^2."""
         return la.norm2(la.sub(self.world[1], self.world[0]))
 
+    def scaled_units(self):
+        """(units', N) with rational units'_i and unit bearings u_i = units'_i / sqrt(N) (A, B, C), or None.
+
+        N = |f_A|^2; units'_i = f_i / sqrt(|f_i|^2 / N), rational when the squared norms lie in one
+        square class (always when ``exact``; N is a square for rational unit bearings).
+        """
+        N = self.norms2[0]
+        roots = [rational_sqrt(n / N) for n in self.norms2[:3]]
+        if any(r is None for r in roots):
+            return None
+        return [tuple(c / r for c in f) for f, r in zip(self.bearings[:3], roots)], N
+
     def unit_bearing(self, i: int, prec: int):
         """Unit bearing i: exact tuple of fmpq when |f_i| is rational, else arb balls."""
         f, n2 = self.bearings[i], self.norms2[i]

@@ -41,6 +41,9 @@ def _decimal(value, digits: int) -> str:
             c.prec = digits
             d = Decimal(int(value.p)) / Decimal(int(value.q))
         return format(d, "f") if abs(d.adjusted()) < 25 else str(d)
+    if value.contains(0) and not value.rad() == 0:
+        # only absolute accuracy (see _tight): the midpoint's digits would be noise
+        return f"0E-{digits + 3}"
     return ball_to_decimal(value, digits)
 
 
@@ -121,20 +124,42 @@ def rodrigues(R):
     return w / (2 * math.sin(angle)) * angle
 
 
-def _exact_depths(s: Scene, pt):
-    """(X, Y, Z) as fmpq if the solution and Z are rational, else None."""
+def _exact_points(s: Scene, pt):
+    """The camera points P_A, P_B, P_C as fmpq vectors when they are rational, else None.
+
+    With u_i = u'_i / sqrt(N) (:meth:`Scene.scaled_units`; N = 1 for rational unit bearings)
+    P = Z' (x u'_A, y u'_B, u'_C) with Z' = Z / sqrt(N), Z'^2 = c'^2 / (N v): rational when x, y
+    and Z' are.  So poses are exact for rational depths, and also for bearings such as
+    (1, 0, 1), (0, 1, 1), (1, 1, 4) with irrational depths but rational camera points.
+    """
     x, y = pt.x.rational, pt.y.rational
     if x is None or y is None:
         return None
+    scaled = s.scaled_units()
+    if scaled is None:
+        return None
+    units, N = scaled
     r = s.params[2]
-    z = rational_sqrt(s.c2 / (x * x + y * y - r * x * y))
-    return None if z is None else (x * z, y * z, z)
+    z = rational_sqrt(s.c2 / (N * (x * x + y * y - r * x * y)))
+    return None if z is None else tuple(la.scale(z * w, u) for w, u in zip((x, y, 1), units))
 
 
-def _pose(s: Scene, pt, depths, prec: int) -> Pose:
-    units = [s.unit_bearing(i, prec) for i in range(3)]
+def _pose_at(s: Scene, pt, prec: int, points=None) -> Pose:
+    """The pose of the solution pt: exact if its camera points are rational, else balls at ``prec``."""
+    points = points if points is not None else _exact_points(s, pt)
+    if points is not None:
+        return _pose(s, pt, None, prec, points)
+    return _pose(s, pt, _ball_depths(s, pt, prec), prec)
+
+
+def _pose(s: Scene, pt, depths, prec: int, points=None) -> Pose:
     with precision(prec):
-        P = [la.scale(d, u) for d, u in zip(depths, units)]
+        if points is None:
+            units = [s.unit_bearing(i, prec) for i in range(3)]
+            P = [la.scale(d, u) for d, u in zip(depths, units)]
+        else:
+            P = list(points)
+            depths = tuple(_norm(v) for v in P)
         A, B, C = s.world[:3]
         eb, ec = la.sub(B, A), la.sub(C, A)
         Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
@@ -157,7 +182,7 @@ def _norm(v):
         if root is not None:
             return root
         n2 = arb(n2)
-    return n2.sqrt()
+    return n2.nonnegative_part().sqrt()
 
 
 def _ball_depths(s: Scene, pt, prec: int):
@@ -176,10 +201,10 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
     """
     out = []
     for pt in result.solutions:
-        depths = _exact_depths(s, pt)
+        points = _exact_points(s, pt)
         prec = int(digits * 3.33) + 64
         while True:
-            pose = _pose(s, pt, depths if depths is not None else _ball_depths(s, pt, prec), prec)
+            pose = _pose_at(s, pt, prec, points)
             values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
             if _tight(values, digits):
                 break
@@ -291,6 +316,8 @@ def solve_scene(s: Scene, digits: int = 30, verify: bool = False) -> SceneResult
     gives ``infinite`` True and no pose list.
     """
     from .fourth_point import select
+    if not isinstance(digits, int) or digits < 1:
+        raise ValueError(f"digits must be a positive integer, got {digits!r}")
     result = solve_point(s.params, verify=verify)
     if result.infinite:
         return SceneResult(s, result, [], None, {"reason": "not isolated: " + "; ".join(result.curves)})

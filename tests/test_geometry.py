@@ -10,12 +10,12 @@ import pytest
 from flint import fmpq
 
 from p3p_classify import linalg as la
-from p3p_classify.generator import KINDS, UNREACHABLE, cayley, generate
+from p3p_classify.decomposition import CONDITIONS
+from p3p_classify.generator import CURVE_KINDS, KINDS, STRATA, UNREACHABLE, cayley, generate
 from p3p_classify.geometry import GeometryError, scene
 from p3p_classify.numbers import InputError
+from p3p_classify.polynomials import condition_value
 from p3p_classify.pose import solve_scene
-
-CURVE_KINDS = {"circumcircle", "coplanar rays,K=0"}
 
 
 def _truth(rec):
@@ -24,20 +24,29 @@ def _truth(rec):
             tuple(fmpq(*map(int, c.split("/"))) if "/" in c else fmpq(int(c)) for c in t["t"]))
 
 
+@pytest.mark.parametrize("perturb", [None, fmpq(1, 10**6)], ids=["on", "near"])
 @pytest.mark.parametrize("kind", KINDS)
-def test_round_trip_exact(kind):
+def test_round_trip_exact(kind, perturb):
     """The true pose is among the poses, exactly; poses = physical solutions; D selects the truth."""
-    for seed in range(6):
-        rec = generate(kind, random.Random(seed))
+    for seed in range(30):
+        rec = generate(kind, random.Random(seed), perturb=perturb)
         s = scene(rec["world"], rec["bearings"])
         assert s.exact and s.rationalised is None
+        assert not any("parallel" in f for f in s.flags)
+        vanishing = [n for n in CONDITIONS if condition_value(n, s.params) == 0]
+        if kind in STRATA and perturb is None:
+            assert set(STRATA[kind][1]) <= set(vanishing), (seed, vanishing)
+        if kind in ("generic", "danger-cylinder"):
+            assert vanishing == [], (seed, vanishing)
+        if "coplanar" not in kind and kind != "circumcircle":
+            assert "G" not in vanishing, seed
         res = solve_scene(s)
         R, t = _truth(rec)
         if res.infinite:
-            assert kind in CURVE_KINDS or rec["truth"]["infinite"]
-            assert res.poses == [] and res.result.curves
+            assert kind in CURVE_KINDS and perturb is None and rec["truth"]["infinite"], seed
+            assert res.poses == [] and res.result.curves and rec["truth"]["true_index"] is None
             continue
-        assert len(res.poses) == len(res.result.solutions)
+        assert len(res.poses) == len(res.result.solutions) == len(rec["truth"]["solutions"])
         hits = [i for i, pose in enumerate(res.poses) if pose.exact and pose.R == R and pose.t == t]
         assert hits == [rec["truth"]["true_index"]]
         assert res.selected == hits[0], res.selection
@@ -244,3 +253,67 @@ def test_equal_irrational_depths_are_ordered_by_the_next_depth():
     assert len(res.poses) == 2 and not any(p.exact for p in res.poses)
     (a, b) = (p.depths for p in res.poses)
     assert a[0].overlaps(b[0]) and a[1] < b[1]
+
+
+def test_fourth_point_with_bearings_in_one_square_class():
+    # |f|^2 = 2, 2, 18: exact parameters, irrational depths, rational camera points (world = lambda_i f_i).
+    # The pose is exact and D's match is found exactly (the residual route used to crash on a NaN ball)
+    f = [[1, 0, 1], [0, 1, 1], [1, 1, 4], [1, 2, 3]]
+    world = [[lam * c for c in v] for lam, v in zip((1, 2, 1, 1), f)]
+    res = solve_scene(scene(world, f), digits=20)
+    pose = res.poses[res.selected]
+    assert res.selection["method"] == "exact" and pose.exact and pose.R == la.identity(fmpq(1)) and pose.t == (0, 0, 0)
+    assert not isinstance(pose.depths[0], fmpq)          # |OA| = sqrt 2
+
+
+def test_fourth_point_exact_test_on_an_algebraic_pose():
+    # rational x = 1/4, y = 3/4 but Z = sqrt(13/40): both poses are balls; D = 2 B is matched exactly
+    uA, uB, uC = (0, 0, 1), (fmpq(3, 5), 0, fmpq(4, 5)), (0, fmpq(3, 5), fmpq(4, 5))
+    B = (fmpq(13, 40), 0, 0)
+    world = [(0, 0, 0), B, (fmpq(77, 400), fmpq(69, 250), fmpq(639, 2000)), la.scale(2, B)]
+    d = la.add(la.scale(fmpq(-1, 4), uA), la.scale(fmpq(3, 2), uB))
+    res = solve_scene(scene(world, [uA, uB, uC, d]), digits=20)
+    assert [p.exact for p in res.poses] == [False, False]
+    assert res.selected == 0 and res.selection["method"] == "exact"
+
+
+def test_residuals_refine_the_poses():
+    # D's bearing within 1e-45 of the bisector of two poses' predictions: the residuals differ by
+    # ~1e-45, far below the 10-digit pose balls; the poses must be recomputed to separate them
+    from flint import arb
+    from p3p_classify.algebraic import arb_interval, precision
+    from p3p_classify.pose import _pose_at
+    rec = generate("generic", random.Random(0))
+    s = scene(rec["world"], rec["bearings"])
+    res = solve_scene(s)
+    true, other = rec["truth"]["true_index"], 1 - rec["truth"]["true_index"]
+    assert len(res.poses) == 2 and res.poses[true].exact and not res.poses[other].exact
+    with precision(600):
+        p0 = [arb(c) for c in res.poses[true].camera_points[3]]
+        p1 = _pose_at(s, res.poses[other].solution, 600).camera_points[3]
+        n0, n1 = la.norm2(p0).sqrt(), la.norm2(p1).sqrt()
+        mids = [sum(arb_interval(a / n0 + b / n1)) / 2 for a, b in zip(p0, p1)]
+    d = [fmpq(int(c.p * 10**45 // c.q), 10**45) for c in mids]
+    res = solve_scene(scene(rec["world"], rec["bearings"][:3] + [d]), digits=10)
+    assert res.selection["method"] == "residual" and not res.selection["ambiguous"] and res.selected is not None
+
+
+def test_equal_residuals_are_ambiguous():
+    from p3p_classify.geometry import unit_from_stereo
+    uB, uC = unit_from_stereo(fmpq(1, 5), fmpq(1, 6)), unit_from_stereo(fmpq(1, 5), fmpq(-1, 6))
+    # mirror-symmetric scene, D on the mirror plane: both poses explain D equally well
+    res = solve_scene(scene([[0, 0, 0], [1, 1, 0], [1, -1, 0], [5, 0, 1]], [[0, 0, 1], uB, uC, [1, 0, 7]]))
+    assert res.selected is None and res.selection["ambiguous"] and "equally" in res.selection["reason"]
+
+
+def test_balls_around_zero_print_their_absolute_accuracy():
+    from flint import arb
+    from p3p_classify.pose import _decimal
+    assert _decimal(arb(0, 1e-40), 30) == "0E-33" and _decimal(arb(0), 30) == "0"
+    with pytest.raises(ValueError, match="digits"):
+        solve_scene(scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 3, 4], [3, 0, 4]]), digits=0)
+
+
+def test_pose_batch_rejects_bad_digits():
+    out = _run("pose-batch", "-", "--digits", "0", stdin="")
+    assert out.returncode == 2 and "at least 1" in out.stderr

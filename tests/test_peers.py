@@ -101,3 +101,22 @@ def test_to_poselib_gives_a_camera_pose():
     res = solve_scene(scene(rec["world"], rec["bearings"]))
     cp = res.poses[0].to_poselib()
     assert np.abs(np.asarray(cp.R) - res.poses[0].numpy()[0]).max() < 1e-12
+
+
+def test_pixels_with_K_as_floats_match_opencv():
+    """Float pixels + K (irrational cosines, rationalised with a certified bound) against cv2.solveP3P."""
+    checked = 0
+    for X, x, _, true in SCENES[:15]:
+        pix = (x / x[:, 2:]) @ K.T
+        res = solve_scene(scene(X, pixels=pix[:, :2], K=K), digits=20)
+        assert res.scene.rationalised is not None and float(res.scene.rationalised["max_angle_rad"]) <= 1e-30
+        ours = [p.numpy() for p in res.poses]
+        assert _matches(*true, ours)
+        n, rvecs, tvecs = cv2.solveP3P(X.reshape(3, 1, 3), np.ascontiguousarray(pix[:, :2]).reshape(3, 1, 2), K, None,
+                                       flags=cv2.SOLVEPNP_P3P)
+        for rvec, tvec in zip(rvecs, tvecs):
+            R, _ = cv2.Rodrigues(rvec)
+            if _valid(R, tvec.ravel(), X, x):
+                checked += 1
+                assert _matches(R, tvec.ravel(), ours)
+    assert checked >= 7
