@@ -49,6 +49,7 @@ from . import linalg as la
 from .algebraic import ball_to_decimal
 from .decomposition import CONDITIONS
 from .geometry import GeometryError, danger_cylinder_distance, rational_sqrt, scene, unit_from_stereo
+from .numbers import to_rational
 from .polynomials import condition_value, full_polynomial
 
 __all__ = ["generate", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
@@ -401,6 +402,10 @@ def _danger(rng, perturb):
 def generate(kind: str, rng: _random.Random | None = None, perturb=None, attempts: int = 2000) -> dict:
     """One exact scene of ``kind`` (see :data:`KINDS`) with its exact solutions and true pose index."""
     rng = rng or _random.Random()
+    if perturb is not None:
+        perturb = fmpq(perturb) if isinstance(perturb, (int, fmpq)) else to_rational(perturb, "perturb")
+        if perturb <= -1:
+            raise ValueError(f"perturb must be > -1 (C moves to depth (1 + perturb) |OC|), got {perturb}")
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; choose from {', '.join(KINDS)}"
                          + (f" ({kind}: {UNREACHABLE[kind]})" if kind in UNREACHABLE else ""))

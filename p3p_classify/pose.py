@@ -104,24 +104,27 @@ class Pose:
 
 
 def rodrigues(R):
-    """Rotation matrix -> rotation vector (axis * angle), as cv2.Rodrigues, in float64."""
+    """Rotation matrix -> rotation vector (axis * angle), as cv2.Rodrigues, in float64.
+
+    The angle is atan2(|w|/2, (tr R - 1)/2) with w the skew part (well conditioned at every
+    angle); near pi the axis comes from the symmetric part, (R + R^T)/2 = cos I + (1 - cos) n n^T.
+    """
     import numpy as np
     R = np.asarray(R, dtype=float)
-    cos = max(-1.0, min(1.0, (np.trace(R) - 1) / 2))
-    angle = math.acos(cos)
     w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    if angle < 1e-12:
-        return w / 2
-    if math.pi - angle < 1e-6:                        # near pi: axis from the symmetric part
-        axis = np.sqrt(np.maximum((np.diag(R) + 1) / 2, 0))
-        k = int(np.argmax(axis))
-        axis[:] = (R[k] + R[:, k]) / 2 / axis[k] if axis[k] > 0 else axis
-        axis[k] = math.sqrt(max((R[k, k] + 1) / 2, 0))
-        axis /= np.linalg.norm(axis)
-        if np.dot(axis, w) < 0:
-            axis = -axis
-        return axis * angle
-    return w / (2 * math.sin(angle)) * angle
+    sin, cos = np.linalg.norm(w) / 2, (np.trace(R) - 1) / 2
+    angle = math.atan2(sin, cos)
+    if sin < 1e-300:
+        if cos > 0:
+            return np.zeros(3)                       # the identity
+    elif cos > -0.9:
+        return w * (angle / (2 * sin))
+    B = ((R + R.T) / 2 - cos * np.eye(3)) / (1 - cos)  # n n^T
+    k = int(np.argmax(np.diag(B)))
+    axis = B[:, k] / math.sqrt(B[k, k])
+    if np.dot(axis, w) < 0:
+        axis = -axis
+    return axis / np.linalg.norm(axis) * angle
 
 
 def _exact_points(s: Scene, pt):

@@ -317,3 +317,24 @@ def test_balls_around_zero_print_their_absolute_accuracy():
 def test_pose_batch_rejects_bad_digits():
     out = _run("pose-batch", "-", "--digits", "0", stdin="")
     assert out.returncode == 2 and "at least 1" in out.stderr
+
+
+@pytest.mark.parametrize("angle", [np.pi, np.pi - 1e-7, np.pi - 1e-3, 2.7, 1.0, 1e-9, 0.0])
+def test_rodrigues_at_every_angle(angle):
+    # near pi the axis used to come out wrong for axes off the coordinate axes (0.6 error in R)
+    from p3p_classify.pose import rodrigues
+    rng = np.random.default_rng(1)
+    for axis in [np.array([1.0, 1.0, 0.0]), np.array([1.0, -2.0, 3.0])] + list(rng.normal(size=(20, 3))):
+        k = axis / np.linalg.norm(axis)
+        Kx = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+        R = np.eye(3) + np.sin(angle) * Kx + (1 - np.cos(angle)) * Kx @ Kx
+        rvec = rodrigues(R)
+        assert min(np.abs(rvec - angle * k).max(), np.abs(rvec + angle * k).max() if angle == np.pi else 1) < 1e-12
+
+
+def test_perturb_must_keep_C_in_front():
+    with pytest.raises(ValueError, match="perturb must be > -1"):
+        generate("generic", random.Random(0), perturb=-1)
+    out = _run("generate", "--perturb=-2")
+    assert out.returncode == 2 and "perturb must be > -1" in out.stderr
+    assert generate("generic", random.Random(0), perturb="1e-3")["truth"]["perturb"] == "1/1000"
