@@ -89,8 +89,13 @@ def _prediction(s: Scene, pose, prec: int):
 
 
 def _residual(pred, d, prec: int):
-    """Certified angle (radians) between the prediction R D + t and d."""
+    """Certified angle (radians) between the prediction R D + t and d.
+
+    A pose that puts its camera centre exactly at D sees D in no direction: residual pi.
+    """
     with precision(prec):
+        if all(isinstance(v, fmpq) and v == 0 for v in pred):
+            return arb.pi()
         pred = tuple(arb(v) if isinstance(v, fmpq) else v for v in pred)
         db = tuple(arb(v) for v in d)
         c = la.cross(pred, db)

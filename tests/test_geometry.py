@@ -338,3 +338,24 @@ def test_perturb_must_keep_C_in_front():
     out = _run("generate", "--perturb=-2")
     assert out.returncode == 2 and "perturb must be > -1" in out.stderr
     assert generate("generic", random.Random(0), perturb="1e-3")["truth"]["perturb"] == "1/1000"
+
+
+def test_pose_batch_workers_keep_the_order(tmp_path):
+    scenes = tmp_path / "scenes.jsonl"
+    assert _run("generate", "--kind", "generic", "-n", "40", "--seed", "9", "-o", str(scenes)).returncode == 0
+    lines = scenes.read_text().splitlines()
+    inp = "\n".join(lines[:20] + ['{"world": 1}', "oops"] + lines[20:]) + "\n"
+    one = _run("pose-batch", "-", "--digits", "12", stdin=inp)
+    two = _run("pose-batch", "-", "--digits", "12", "--workers", "2", stdin=inp)
+    assert one.returncode == two.returncode == 0 and one.stdout == two.stdout
+    rows = [json.loads(x) for x in two.stdout.splitlines()]
+    assert [r.get("kind") for r in rows] == ["generic"] * 20 + [None, None] + ["generic"] * 20
+    assert "world: expected a list of rows, got 1" == rows[20]["error"] and "not JSON" in rows[21]["error"]
+    assert all(r["selected"] == r["truth"]["true_index"] for r in rows if "truth" in r)
+
+
+def test_a_pose_with_its_camera_at_D_does_not_explain_D():
+    # the true pose (R = I, t = 0) has its centre at D = 0: atan2(0, 0) = 0 used to make it the best residual
+    res = solve_scene(scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [0, 0, 0]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]]))
+    assert res.selection["method"] == "residual" and res.selection["residuals_rad"][2].startswith("3.14159")
+    assert res.selected != 2
