@@ -23,7 +23,7 @@ from functools import lru_cache
 
 from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_poly, fmpz_poly
 
-__all__ = ["AlgebraicNumber", "CertifiedRoot", "roots_of", "primitive", "factor_over_q", "precision", "eval_q",
+__all__ = ["same_root", "compare_real", "AlgebraicNumber", "CertifiedRoot", "roots_of", "primitive", "factor_over_q", "precision", "eval_q",
            "ball_to_decimal", "rational_digits", "arb_interval", "certified_real_roots", "real_root_count"]
 
 BASE_PREC = 64
@@ -215,6 +215,59 @@ class AlgebraicNumber:
             return f"AlgebraicNumber({self.rational})"
         shown = self.digits(15) if self.is_real else "%s%+si" % self.complex_digits(8)
         return f"AlgebraicNumber(root of {self.poly} near {shown})"
+
+
+def same_root(u: AlgebraicNumber, v: AlgebraicNumber) -> bool:
+    """Exactly: are u and v the same algebraic number?
+
+    Overlapping balls prove nothing (two balls isolating different roots can overlap), so
+    each number is located in one canonical isolation of the common minimal polynomial:
+    the ball of u meets exactly one of its pairwise disjoint isolating balls (refined until
+    it does), and that one holds u.  Equal iff both land on the same ball.
+    """
+    if u is v:
+        return True
+    if u.poly != v.poly:
+        return False                 # distinct minimal polynomials: distinct numbers
+    if u.poly.degree() == 1:
+        return True
+    prec = BASE_PREC
+    while True:
+        A, B = u.ball(prec), v.ball(prec)
+        if not A.overlaps(B):
+            return False
+        canon = _isolate(u.poly, prec)
+        ia = [j for j, w in enumerate(canon) if w.overlaps(A)]
+        ib = [j for j, w in enumerate(canon) if w.overlaps(B)]
+        if len(ia) == 1 and len(ib) == 1:
+            return ia[0] == ib[0]
+        prec *= 2
+        if prec > 1 << 18:
+            raise ArithmeticError("could not decide equality of two algebraic numbers")
+
+
+def compare_real(u: AlgebraicNumber, v: AlgebraicNumber) -> int:
+    """Exact order (-1, 0, 1) of two real algebraic numbers: balls until disjoint, or proven equal."""
+    ru, rv = u.rational, v.rational
+    if ru is not None and rv is not None:
+        return (ru > rv) - (ru < rv)
+    if u is v:
+        return 0
+    equal_possible = ru is None and rv is None and u.poly == v.poly
+    prec = BASE_PREC
+    while True:
+        A, B = u.real_ball(prec), v.real_ball(prec)
+        if A < B:
+            return -1
+        if A > B:
+            return 1
+        if equal_possible:
+            if same_root(u, v):
+                return 0
+            equal_possible = False       # distinct: refinement separates them
+        prec *= 2
+        if prec > 1 << 18:
+            raise ArithmeticError("could not order two real algebraic numbers")
 
 
 def roots_of(poly) -> list[AlgebraicNumber]:
