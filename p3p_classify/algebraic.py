@@ -21,10 +21,13 @@ from decimal import Context, Decimal
 from fractions import Fraction
 from functools import lru_cache
 
-from flint import acb, arb, arb_poly, ctx, fmpq, fmpq_poly, fmpz_poly
+import math as _math
 
-__all__ = ["same_root", "compare_real", "AlgebraicNumber", "CertifiedRoot", "roots_of", "primitive", "factor_over_q", "precision", "eval_q",
-           "ball_to_decimal", "rational_digits", "arb_interval", "certified_real_roots", "real_root_count"]
+from flint import acb, acb_poly, arb, arb_poly, ctx, fmpq, fmpq_poly, fmpz_poly
+
+__all__ = ["AlgebraicNumber", "CertifiedRoot", "roots_of", "primitive", "factor_over_q", "precision", "eval_q",
+           "ball_to_decimal", "rational_digits", "arb_interval", "certified_real_roots", "real_root_count",
+           "same_root", "compare_real"]
 
 BASE_PREC = 64
 
@@ -64,8 +67,171 @@ def factor_over_q(poly) -> list[tuple[fmpz_poly, int]]:
 
 @lru_cache(maxsize=4096)
 def _isolate_coeffs(coeffs: tuple, prec: int) -> tuple:
+    if len(coeffs) > 2 and (_log2_spread(coeffs) > SPREAD_BITS or _bits(coeffs) > HUGE_BITS):
+        got = _isolate_spread(coeffs, prec)
+        if got is not None:
+            return got
     with precision(prec):
         return tuple(r for r, _ in fmpz_poly(list(coeffs)).complex_roots())
+
+
+# ---- isolation when the roots differ wildly in size -------------------------------------------------
+#
+# flint's complex_roots starts its Weierstrass-Durand-Kerner iteration from points on one
+# circle; when the roots' magnitudes span thousands of bits (huge or tiny parameters such as
+# 10^200/7) it needs minutes to hours, and it restarts from scratch at every precision when
+# roots cluster (huge coefficients).  There the roots are found by Aberth's iteration from
+# starting points on the circles of the Newton polygon (as in MPSolve) and isolated
+# rigorously: with W_k = f(z_k) / (lc prod_{j != k} (z_k - z_j)), every disk D(z_k, n |W_k|)
+# holds a root and pairwise disjoint disks hold exactly one each (Gershgorin's theorem for
+# diag(z) - 1 W^T, whose characteristic polynomial is f / lc).  Realness is decided exactly:
+# the disks that meet the real axis hold real roots iff their number is the exact number of
+# real roots (Sturm).  Anything that does not validate falls back to complex_roots.
+
+SPREAD_BITS = 96       # roots whose magnitudes differ by more than 2^96 ...
+HUGE_BITS = 400        # ... or coefficients this large (clustered roots are likely): Aberth first
+
+
+def _bits(coeffs: tuple) -> int:
+    return max(abs(int(c)).bit_length() for c in coeffs)
+
+
+def _newton_polygon(coeffs: tuple) -> list[tuple[float, int]]:
+    """(log2 radius, number of roots) per edge of the upper hull of (i, log2 |c_i|), constant first."""
+    pts = [(i, _log2(c)) for i, c in enumerate(coeffs) if c != 0]
+    hull: list = []
+    for pt in pts:
+        while len(hull) >= 2:
+            (i1, l1), (i2, l2) = hull[-2], hull[-1]
+            if (l2 - l1) * (pt[0] - i1) <= (pt[1] - l1) * (i2 - i1):
+                hull.pop()
+            else:
+                break
+        hull.append(pt)
+    return [((li - lj) / (j - i), j - i) for (i, li), (j, lj) in zip(hull, hull[1:])]
+
+
+def _log2(c: int) -> float:
+    c = abs(int(c))
+    k = c.bit_length()
+    return k - 53 + _math.log2(c >> (k - 53)) if k > 60 else _math.log2(c)
+
+
+def _log2_spread(coeffs: tuple) -> float:
+    if coeffs[0] == 0:
+        return 0.0
+    edges = _newton_polygon(coeffs)
+    return max(e[0] for e in edges) - min(e[0] for e in edges)
+
+
+@lru_cache(maxsize=1024)
+def _real_root_count_exact(coeffs: tuple) -> int:
+    """Number of distinct real roots of a squarefree integer polynomial (Sturm sequence over Q)."""
+    f = fmpq_poly(list(coeffs))
+    seq = [f, f.derivative()]
+    while seq[-1].degree() > 0:
+        rem = -(seq[-2] % seq[-1])
+        if rem == 0:
+            break
+        seq.append(rem)
+
+    def changes(vals):
+        vals = [v for v in vals if v != 0]
+        return sum(1 for u, v in zip(vals, vals[1:]) if (u > 0) != (v > 0))
+    at_plus = [p[p.degree()] for p in seq]
+    at_minus = [p[p.degree()] * (-1) ** p.degree() for p in seq]
+    return changes(at_minus) - changes(at_plus)
+
+
+def _isolate_spread(coeffs: tuple, prec: int):
+    """Isolating balls (real roots first, ascending) by Aberth's iteration + validation, or None."""
+    zs = None
+    if prec >= 2 * BASE_PREC:        # refining: start from the (cached) isolation at half the precision
+        coarse = _isolate_coeffs(coeffs, prec // 2)
+        if len(coarse) == len(coeffs) - 1:
+            zs = [z.mid() for z in coarse]
+    wp = prec + 32
+    for _ in range(9):
+        with precision(wp):
+            F = acb_poly([acb(c) for c in coeffs])
+            if zs is None:
+                zs = [(acb(arb(2) ** int(lr)) * acb(2.0 ** (lr - int(lr)))
+                       * acb(_math.cos(2 * _math.pi * t / m + 0.4 + 0.7 * k),
+                             _math.sin(2 * _math.pi * t / m + 0.4 + 0.7 * k))).mid()
+                      for k, (lr, m) in enumerate(_newton_polygon(coeffs)) for t in range(m)]
+            got = _aberth_validate(F, coeffs, zs, wp)
+        if isinstance(got, tuple):
+            return got
+        zs = got             # clustered roots need more bits: go on from the last approximations
+        wp *= 2
+    return None
+
+
+def _aberth_validate(F, coeffs: tuple, zs: list, wp: int):
+    """Aberth's iteration on acb midpoints, validated every few steps.
+
+    Returns the isolating balls (a tuple) once :func:`_validate` succeeds, else the last
+    finite approximations (a list): at this precision the roots could not be separated
+    (clusters converge linearly at first and only to about wp - separation bits).
+    """
+    dF = F.derivative()
+    tiny = arb(2) ** (8 - wp)
+    for it in range(100 + wp // 2):
+        moved = False
+        new = []
+        for k, z in enumerate(zs):
+            fz = F(z)
+            if fz == 0:
+                new.append(z)
+                continue
+            ratio = fz / dF(z)
+            s = acb(0)
+            for j, w in enumerate(zs):
+                if j != k:
+                    s += 1 / (z - w)
+            step = ratio / (1 - ratio * s)
+            if not step.is_finite():
+                return zs
+            znew = (z - step).mid()
+            if not abs(step).mid() <= abs(znew).mid() * tiny:
+                moved = True
+            new.append(znew)
+        zs = new
+        if not moved or it % 16 == 15:
+            got = _validate(F, coeffs, zs)
+            if got:
+                return got
+            if not moved:
+                return zs
+    return zs
+
+
+def _validate(F, coeffs: tuple, zs):
+    """Isolating balls from approximations ``zs`` (Gershgorin / Weierstrass disks), or None."""
+    n = len(zs)
+    lc = acb(coeffs[-1])
+    rad = []
+    for k, z in enumerate(zs):
+        prod = lc
+        for j, w in enumerate(zs):
+            if j != k:
+                prod *= z - w
+        W = F(z) / prod
+        if not W.is_finite():
+            return None
+        rad.append(arb((abs(W) * n).upper()))
+    for i in range(n):
+        for j in range(i + 1, n):
+            if not abs(zs[i] - zs[j]) > rad[i] + rad[j]:
+                return None
+    real = [k for k in range(n) if not abs(zs[k].imag) > rad[k]]
+    if len(real) != _real_root_count_exact(coeffs):
+        return None                    # a disk near the axis may still hold a non-real root
+    intervals = sorted((arb(zs[k].real, rad[k]) for k in real), key=lambda x: x.mid())
+    if any(not u < v for u, v in zip(intervals, intervals[1:])):
+        return None
+    others = [acb(arb(zs[k].real, rad[k]), arb(zs[k].imag, rad[k])) for k in range(n) if k not in real]
+    return tuple(acb(x) for x in intervals) + tuple(others)
 
 
 def _isolate(poly: fmpz_poly, prec: int) -> tuple:
@@ -96,11 +262,18 @@ def ball_to_decimal(x: arb, digits: int) -> str:
     """Decimal string of the midpoint of a (tight) real ball, ``digits`` significant digits.
 
     The midpoint m * 2^e is exact; one correctly rounded Decimal division gives the digits.
+    The string always shows ``digits`` significant digits: a midpoint that happens to be a
+    short binary fraction (9.25) is padded (9.25000...), so that it does not read as an exact
+    value (exact rationals are printed by :func:`rational_digits`).
     """
     m, e = x.mid().man_exp()
     m, e = int(m), int(e)
     c = _decimal_context(digits)
     value = c.divide(Decimal(m), Decimal(1 << -e)) if e < 0 else c.divide(Decimal(m << e), _ONE)
+    sign, digs, exp = value.as_tuple()
+    if len(digs) < digits and m != 0:
+        pad = digits - len(digs)
+        value = Decimal((sign, digs + (0,) * pad, exp - pad))
     return _format_decimal(value)
 
 
@@ -202,7 +375,8 @@ class AlgebraicNumber:
         return ball_to_decimal(z.real, n), ball_to_decimal(z.imag, n)
 
     def equals(self, other: "AlgebraicNumber") -> bool:
-        return self.poly == other.poly and self.ball().overlaps(other.ball())
+        """Exactly: is this the same number as ``other``?  (See :func:`same_root`.)"""
+        return same_root(self, other)
 
     def to_fraction(self) -> Fraction | None:
         return None if self.rational is None else Fraction(int(self.rational.p), int(self.rational.q))
@@ -323,7 +497,12 @@ def image(h: fmpq_poly, base: AlgebraicNumber) -> AlgebraicNumber:
     for (_, j), v in res.to_dict().items():
         dense[j] = v
     candidates = [(f, 0) for f, _ in factor_over_q(fmpq_poly(dense))]
-    return select_root([f for f, _ in candidates], lambda prec: eval_q(h, base.ball(prec)))
+
+    def enclosure(prec):
+        xb = base.ball(prec)
+        with precision(prec):        # evaluate at the working precision, not flint's default 53 bits
+            return eval_q(h, xb)
+    return select_root([f for f, _ in candidates], enclosure)
 
 
 def select_root(polys, enclosure) -> AlgebraicNumber:

@@ -8,11 +8,12 @@
 """
 from __future__ import annotations
 
+from functools import cmp_to_key
 from math import gcd
 
 from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from .algebraic import CertifiedRoot, _Quartic, _real_roots, eval_q, factor_over_q, precision, roots_of, select_root
+from .algebraic import CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q, precision, roots_of, select_root
 from .classify import QUARTIC, Classification, ConditionValues, classify_point
 from .decomposition import FREE, PARAMETERS, TABLE, TriangularSet
 from .multiplicity import intersection_multiplicities
@@ -123,9 +124,12 @@ class SolveResult:
                 f"n_complex={self.n_complex}, n_real={self.n_real}, infinite={self.infinite})")
 
 
-def _sort_key(pt: Point):
-    xb, yb = pt.balls(128)
-    return (xb.real.mid(), yb.real.mid())
+def _compare_points(u: Point, v: Point) -> int:
+    """Exact order of two real solutions: by x, then y (certified comparisons, no midpoints)."""
+    return compare_real(u.x, v.x) or compare_real(u.y, v.y)
+
+
+_sort_key = cmp_to_key(_compare_points)
 
 
 def is_physical(pt: Point, params) -> bool:

@@ -139,3 +139,143 @@ def test_realizability_paths_agree_on_every_stratum():
             alone = realizability(pt)
             assert realizability(pt, classify_point(pt).values) == alone, name
             assert {k: alone[k] for k in direct} == direct, name
+
+
+# ---- adversarial inputs (review of issue 3) --------------------------------------------------------
+
+def _two_rational_points(r, P1, P2):
+    """(p, q, r, a, b) with the two rational solutions P1, P2 (p1, p2 are linear in (a, p) and (b, q))."""
+    (x1, y1), (x2, y2) = P1, P2
+    v1, v2 = x1 * x1 + y1 * y1 - r * x1 * y1, x2 * x2 + y2 * y2 - r * x2 * y2
+
+    def solve2(a11, a12, b1, a21, a22, b2):
+        det = a11 * a22 - a12 * a21
+        return (b1 * a22 - a12 * b2) / det, (a11 * b2 - b1 * a21) / det
+    a, p = solve2(-v1, -y1, -(y1 * y1 + 1), -v2, -y2, -(y2 * y2 + 1))
+    b, q = solve2(-v1, -x1, -(x1 * x1 + 1), -v2, -x2, -(x2 * x2 + 1))
+    return p, q, r, a, b
+
+
+def test_solutions_sorted_exactly_when_x_values_are_closer_than_any_midpoint():
+    # two physical solutions x = 1/3 (y = 2) and x = 1/3 + 1e-50 (y = 1): 128-bit midpoints of x
+    # tie, so sorting by midpoints put the second first (it has the smaller y)
+    eps = fmpq(1, 10 ** 50)
+    params = _two_rational_points(fmpq(1, 2), (fmpq(1, 3), fmpq(2)), (fmpq(1, 3) + eps, fmpq(1)))
+    res = solve(*params, verify=True)
+    xs = [pt.x.rational for pt in res.solutions[:2]]
+    assert xs == [fmpq(1, 3), fmpq(1, 3) + eps]
+    assert [pt.y.rational for pt in res.solutions[:2]] == [2, 1]
+
+
+def test_y_of_nearly_equal_solutions_is_separated_at_working_precision():
+    # image() evaluated h(x) at flint's default 53 bits, so y-values closer than that could
+    # never be told apart: "could not separate candidate roots"
+    eps = fmpq(1, 10 ** 50)
+    params = _two_rational_points(fmpq(1, 2), (fmpq(1, 3), fmpq(2)), (fmpq(1, 3) + eps, fmpq(1)))
+    res = solve(*params)
+    assert len(res.real_solutions) == 4
+    assert all(pt.y.degree >= 1 for pt in res.real_solutions)
+
+
+def test_equality_of_algebraic_numbers_is_not_decided_by_overlapping_balls():
+    from flint import acb, arb, fmpz_poly
+    from p3p_classify.algebraic import AlgebraicNumber, compare_real
+    f = fmpz_poly([-2, 0, 1])
+    plus = AlgebraicNumber(f, acb(arb("1.225", "0.225")), 64)      # [1, 1.45] isolates +sqrt(2)
+    minus = AlgebraicNumber(f, acb(arb("-0.15", "1.35")), 64)      # [-1.5, 1.2] isolates -sqrt(2)
+    assert plus.ball().overlaps(minus.ball())
+    assert not plus.equals(minus) and compare_real(minus, plus) == -1
+    assert plus.equals(AlgebraicNumber(f, acb(arb("1.4", "0.1")), 64))
+
+
+def test_irrational_digits_are_padded_to_the_requested_significant_digits():
+    # y = 9.25 + O(1e-58) is irrational; its 144-bit ball has the midpoint 9.25 exactly, which
+    # was printed as "9.25" (reads as the exact rational)
+    params = (fmpq(-21, 2), fmpq(-2), fmpq(19, 3), fmpq(2939, 1369),
+              fmpq(16 * 10 ** 60 + 1369, 1369 * 10 ** 60))
+    res = solve(*params)
+    pt = res.solutions[0]
+    assert pt.y_rational() is None
+    assert pt.digits(30)[1] == "9.25000000000000000000000000000"
+    assert res.solutions[0].digits(5)[1] == "9.2500"
+
+
+@pytest.mark.parametrize("params", [
+    (Fraction(1, 10 ** 200), Fraction(10 ** 200, 7), Fraction(-57, 5), Fraction(10 ** 200, 7), Fraction(55, 3)),
+    (Fraction(1, 10 ** 200), Fraction(-3, 10 ** 200), Fraction(1, 10 ** 200), Fraction(7, 10 ** 200 + 1), "3/8"),
+    (13, Fraction(-10 ** 200, 7), Fraction(53, 5), Fraction(7, 10 ** 200 + 1), 13),
+])
+def test_huge_and_tiny_parameters_finish(params):
+    # the roots' magnitudes span ~1300 bits or cluster: flint's complex_roots took minutes to
+    # hours (the first one > 15 min); the Newton-polygon Aberth isolation takes < 1 s
+    import time
+    t = time.time()
+    res = solve(*params, verify=True)
+    from p3p_classify.report import result_to_dict
+    result_to_dict(res, 30)
+    assert time.time() - t < 20 and res.n_complex == 4
+
+
+def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
+    import random
+    from flint import ctx, fmpz_poly
+    from p3p_classify.algebraic import _isolate_spread
+    rng = random.Random(1)
+    for _ in range(150):
+        c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))
+        f = fmpz_poly(list(c))
+        if c[-1] == 0 or c[0] == 0 or f.gcd(f.derivative()).degree() > 0:
+            continue
+        mine = _isolate_spread(c, 64)
+        old = ctx.prec
+        ctx.prec = 64
+        try:
+            ref = [z for z, _ in f.complex_roots()]
+        finally:
+            ctx.prec = old
+        assert mine is not None and len(mine) == len(ref)
+        for z in mine:
+            hits = [w for w in ref if w.overlaps(z)]
+            assert len(hits) == 1
+            assert (hits[0].imag.is_exact() and hits[0].imag == 0) == (z.imag.is_exact() and z.imag == 0)
+
+
+@pytest.mark.parametrize("text, value", [
+    ("1" * 5000 + "/7", fmpq(int("1" * 4000) * 10 ** 1000 + int("1" * 1000), 7)),
+    ("1e100000", fmpq(10) ** 100000),
+    (" -.5e1 ", fmpq(-5)),
+])
+def test_long_and_exponent_texts_are_read_exactly(text, value):
+    from p3p_classify.numbers import to_rational
+    assert to_rational(text) == value
+
+
+@pytest.mark.parametrize("bad, words", [
+    ("1e999999999", "exponent too large"),      # was a billion-digit integer (hang, memory)
+    ("1e-999999999", "exponent too large"),
+    ("1_000", "not a number"), ("\u0663", "not a number"), ("0x10", "not a number"),
+    ("nan", "not a finite number"), ("-Infinity", "not a finite number"),
+    ("abc", "not a number"), ("1/0", "zero denominator"), ("", "empty"),
+    (True, "boolean"), (None, "not a number"), (1j, "not a number"), ([1], "not a number"),
+])
+def test_rejected_inputs_have_specific_messages(bad, words):
+    import time
+    from p3p_classify.numbers import to_rational
+    t = time.time()
+    with pytest.raises(InputError, match=words):
+        to_rational(bad, "p")
+    assert time.time() - t < 1
+
+
+def test_numpy_and_decimal_inputs():
+    from decimal import Decimal
+    import numpy as np
+    from p3p_classify.numbers import to_rational
+    assert to_rational(np.longdouble(0.5)) == fmpq(1, 2)
+    assert to_rational(np.float32(0.1)) == fmpq(13421773, 134217728)
+    with pytest.raises(InputError, match="boolean"):
+        to_rational(np.bool_(True))
+    with pytest.raises(InputError, match="not a finite"):
+        to_rational(np.float64("nan"))
+    with pytest.raises(InputError, match="exponent too large"):
+        to_rational(Decimal("1e999999999"))
