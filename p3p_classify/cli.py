@@ -51,7 +51,10 @@ def _cmd_solve(ns) -> int:
     failed = d["realizable"]["failed"]
     print(f"realizable      {d['realizable']['realizable']}" + (f"  (fails: {', '.join(failed)})" if failed else ""))
     for row in d["table1"]:
-        flag = "  EXCEEDED" if row["exceeded"] else ""
+        if row["bound"] is None:
+            print(f"table 1         {row['set']} (C{row['component']}): a curve ({row['count']} isolated), no bound")
+            continue
+        flag = f"  EXCEEDED: {row['count']} > {row['bound']}" if row["exceeded"] else ""
         print(f"table 1         {row['set']} (C{row['component']}): {row['count']} <= {row['bound']}{flag}")
     for w in d["warnings"]:
         print(f"warning         {w}")
@@ -83,12 +86,23 @@ def _cmd_derive(ns) -> int:
     return 0 if ok else 1
 
 
+def _digits(text: str) -> int:
+    """--digits N: a positive number of significant digits."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text.strip()!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {n}")
+    return n
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="p3p-classify", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
     s = sub.add_parser("solve", help="classify and solve one instance")
     s.add_argument("params", nargs=5, metavar=("P", "Q", "R", "A", "B"))
-    s.add_argument("--digits", type=int, default=30)
+    s.add_argument("--digits", type=_digits, default=30, help="significant digits of each decimal (default 30)")
     s.add_argument("--json", action="store_true")
     s.add_argument("--exact", action="store_true", help="include defining polynomials and isolating intervals")
     s.add_argument("--verify", action="store_true", help="cross-check with the independent route")
@@ -96,7 +110,7 @@ def build_parser() -> argparse.ArgumentParser:
     bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects")
     bt.add_argument("input")
     bt.add_argument("-o", "--output", default="-")
-    bt.add_argument("--digits", type=int, default=30)
+    bt.add_argument("--digits", type=_digits, default=30, help="significant digits of each decimal (default 30)")
     bt.add_argument("--exact", action="store_true")
     bt.add_argument("--workers", type=int, default=1, help="processes to spread the lines over (order is kept)")
     bt.add_argument("--progress", choices=("auto", "always", "never"), default="auto",

@@ -125,3 +125,91 @@ def test_batch_progress_bar():
     assert "batch: 121 lines" in out.stderr
     quiet = run("batch", "-", "--progress", "never", stdin="\n".join(lines) + "\n")
     assert "[#" not in quiet.stderr and quiet.stdout == out.stdout
+
+
+# ---- adversarial batch input (review of issue 3) -------------------------------------------------
+
+def test_batch_every_kind_of_bad_line_gets_its_error_and_order_is_kept():
+    good = '{"p":"-1/3","q":"2/5","r":"-1/7","a":"6/5","b":"3/4","id":%d}'
+    big = "1" * 5000
+    lines = [
+        good % 0,
+        '{"p": %s, "q": 1, "r": 1, "a": 1, "b": 2, "id": 1}' % big,     # 5000-digit JSON number: crashed the batch
+        '{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "id": %s}' % big,     # ... also as an echoed key
+        '{"p": 1, "p": 2, "q": 1, "r": 1, "a": 1, "b": 1}',              # duplicate key
+        '42',
+        '{"p": 1e400, "q": 1, "r": 1, "a": 1, "b": 2, "id": 1e400, "w": 1.00000000000000000001}',
+        '{"p": [1], "q": null, "r": true, "a": 1, "b": 1}',
+        '{"p": NaN, "q": 1, "r": 1, "a": 1, "b": 1}',
+        '{"p": "1e999999999", "q": 1, "r": 1, "a": 1, "b": 1}',         # hung (billion-digit integer)
+        '{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "n_real": 9, "table1": 0}',
+        '{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "note": "a\u2028b"}',  # U+2028 inside a string
+        good % 11,
+    ]
+    data = ("\n".join(lines) + "\n").encode("utf-8")
+    data += b'{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "id": "\xff"}\r\n'   # not UTF-8: crashed the batch
+    data += (good % 13 + "\r\n").encode()
+    for workers in ("1", "2"):
+        out = subprocess.run([sys.executable, "-m", "p3p_classify.cli", "batch", "-", "--workers", workers],
+                             input=data, capture_output=True, timeout=600)
+        assert out.returncode == 0, out.stderr
+        # every output line is valid JSON (ints read as text: one has 5000 digits)
+        rows = [json.loads(ln, parse_int=lambda t: int(t) if len(t) < 100 else t) for ln in out.stdout.decode().splitlines()]
+        assert len(rows) == 14
+        assert [r.get("id") for r in (rows[0], rows[11], rows[13])] == [0, 11, 13]
+        assert rows[1]["error"] is None and rows[1]["id"] == 1
+        assert rows[2]["error"] is None
+        assert out.stdout.decode().splitlines()[2].startswith('{"id": ' + big)
+        assert "duplicate key" in rows[3]["error"]
+        assert rows[4]["error"] == "not a JSON object: number"
+        raw5 = out.stdout.decode().splitlines()[5]
+        assert '"id": 1e400' in raw5 and '"w": 1.00000000000000000001' in raw5 and "Infinity" not in raw5
+        assert "expected a number" in rows[6]["error"]
+        assert "not a finite number" in rows[7]["error"]
+        assert "exponent too large" in rows[8]["error"]
+        assert "n_real, table1" in rows[9]["error"] and rows[9]["n_real"] == 3
+        assert rows[10]["note"] == "a\u2028b" and rows[10]["error"] is None
+        assert "not UTF-8" in rows[12]["error"]
+        assert "14 lines" in out.stderr.decode() and "with errors" in out.stderr.decode()
+
+
+def test_batch_unreadable_input_and_unwritable_output_exit_nonzero(tmp_path):
+    out = run("batch", str(tmp_path / "missing.jsonl"))
+    assert out.returncode != 0 and "error" in out.stderr
+    src = tmp_path / "in.jsonl"
+    src.write_text('{"p":1,"q":1,"r":1,"a":1,"b":1}\n')
+    out = run("batch", str(src), "-o", str(tmp_path / "no" / "such" / "dir.jsonl"))
+    assert out.returncode != 0 and "error" in out.stderr
+    empty = tmp_path / "empty.jsonl"
+    empty.write_text("")
+    out = run("batch", str(empty), "-o", str(tmp_path / "out.jsonl"))
+    assert out.returncode == 0 and "0 lines" in out.stderr
+
+
+def test_digits_must_be_positive():
+    for cmd in (["solve", "1", "1", "1", "1", "1"], ["batch", "-"]):
+        out = run(*cmd, "--digits", "0", stdin="")
+        assert out.returncode == 2 and "at least 1" in out.stderr and "Traceback" not in out.stderr
+
+
+def test_solve_digits_are_correct_to_n_significant_digits():
+    import mpmath
+    from decimal import Decimal
+    mpmath.mp.dps = 150
+    p, q, r, a, b = (mpmath.mpf(n) / d for n, d in ((-1, 3), (2, 5), (-1, 7), (6, 5), (3, 4)))
+    for n in (1, 5, 30, 100):
+        out = run("solve", "-1/3", "2/5", "-1/7", "6/5", "3/4", "--json", "--digits", str(n))
+        sol = json.loads(out.stdout)["solutions"][0]
+        x0, y0 = (mpmath.mpf(str(Decimal(sol[k]))) for k in ("x", "y"))
+        x, y = mpmath.findroot([lambda x, y: (1 - a) * y ** 2 - a * x ** 2 - p * y + a * r * x * y + 1,
+                                lambda x, y: (1 - b) * x ** 2 - b * y ** 2 - q * x + b * r * x * y + 1], (x0, y0))
+        for shown, true in ((sol["x"], x), (sol["y"], y)):
+            ulp = mpmath.mpf(10) ** (mpmath.floor(mpmath.log10(abs(true))) - n + 1)
+            assert abs(mpmath.mpf(shown) - true) <= ulp / 2 * (1 + mpmath.mpf(10) ** -20), (n, shown)
+            assert len(shown.replace("-", "").replace(".", "").lstrip("0")) == n
+
+
+def test_solve_text_output_for_a_curve_and_a_bound():
+    out = run("solve", "-1", "1", "1", "1", "1")
+    assert out.returncode == 0
+    assert "INFINITE" in out.stdout and "no bound" in out.stdout and "<= None" not in out.stdout
