@@ -14,7 +14,7 @@ from flint import fmpq_mpoly_ctx
 from .algebraic import BASE_PREC, eval_q, precision
 from .points import in_y
 
-__all__ = ["intersection_multiplicities", "jacobian"]
+__all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian"]
 
 _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
@@ -74,3 +74,22 @@ def _which_factor(sqf, pt, t) -> int:
         prec *= 2
         if prec > 1 << 16:
             raise ArithmeticError("could not separate sheared resultant factors")
+
+
+# ---- isolated solutions next to a curve of solutions ------------------------------------------------
+#
+# Where p1 = g h1 and p2 = g h2 share the curve g, an isolated solution P has g(P) != 0, so g is
+# a unit near P: I_P(p1, p2) = I_P(h1, h2) and det J(p1, p2)(P) = g(P)^2 det J(h1, h2)(P).  p1 and
+# p2 always have total degree 2 (their x^2, y^2 coefficients -a, 1 - a cannot both vanish), so an
+# isolated solution only exists when g is a line, h1 and h2 are two distinct lines, and P is
+# their one transversal crossing: multiplicity 1, and det J(p1, p2)(P) != 0, which is checked.
+
+def isolated_multiplicities(params, points) -> None:
+    """Set ``.multiplicity`` (= 1, verified by the Jacobian) on isolated solutions next to a curve."""
+    from .solve import es_polynomials
+    P1, P2 = es_polynomials(params)
+    J = in_y(jacobian(P1, P2))
+    for pt in points:
+        if pt.vanishes(J):
+            raise ArithmeticError(f"singular isolated solution next to a curve at {params}")
+        pt.multiplicity = 1

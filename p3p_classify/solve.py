@@ -16,7 +16,7 @@ from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 from .algebraic import CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q, precision, roots_of, select_root
 from .classify import QUARTIC, Classification, ConditionValues, classify_point
 from .decomposition import FREE, PARAMETERS, TABLE, TriangularSet
-from .multiplicity import intersection_multiplicities
+from .multiplicity import intersection_multiplicities, isolated_multiplicities
 from .numbers import to_rationals
 from .physical import realizability
 from .points import CertifiedPoint, Point, in_y, inverse_mod
@@ -256,6 +256,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
         g = P1.gcd(P2)
         curve_polys = [in_y(f) for f, _ in g.factor()[1]]
         result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
+        isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
         intersection_multiplicities(params, result.points)

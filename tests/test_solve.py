@@ -279,3 +279,14 @@ def test_numpy_and_decimal_inputs():
         to_rational(np.float64("nan"))
     with pytest.raises(InputError, match="exponent too large"):
         to_rational(Decimal("1e999999999"))
+
+
+def test_isolated_solution_next_to_a_curve_has_a_multiplicity():
+    # p = q = r = -1, a = b = 1 (coplanar rays): the line x + y + 1 = 0 solves ES, and so does
+    # the isolated physical point (1, 1); its multiplicity was left None (JSON null)
+    from p3p_classify.report import result_to_dict
+    res = solve(-1, -1, -1, 1, 1, verify=True)
+    assert res.infinite and res.curves == ["x + y + 1"]
+    d = result_to_dict(res)
+    assert d["solutions"] == [{"x": "1", "y": "1", "multiplicity": 1}]
+    assert [pt.multiplicity for pt in res.points] == [1]
