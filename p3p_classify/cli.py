@@ -54,8 +54,8 @@ def _cmd_solve(ns) -> int:
         if row["bound"] is None:
             print(f"table 1         {row['set']} (C{row['component']}): a curve ({row['count']} isolated), no bound")
             continue
-        flag = f"  EXCEEDED: {row['count']} > {row['bound']}" if row["exceeded"] else ""
-        print(f"table 1         {row['set']} (C{row['component']}): {row['count']} <= {row['bound']}{flag}")
+        relation = f"> {row['bound']}  EXCEEDED" if row["exceeded"] else f"<= {row['bound']}"
+        print(f"table 1         {row['set']} (C{row['component']}): {row['count']} {relation}")
     for w in d["warnings"]:
         print(f"warning         {w}")
     return 0

@@ -8,6 +8,7 @@
 """
 from __future__ import annotations
 
+import warnings as _warnings
 from functools import cmp_to_key
 from math import gcd
 
@@ -109,15 +110,30 @@ class SolveResult:
         return list(self._solutions)
 
     def distances(self, pt: Point, digits: int = 30):
-        """(X/c', Y/c', Z/c') as decimal strings: Z/c' = 1/sqrt(v), X = x Z, Y = y Z."""
-        prec = int(digits * 3.33) + 40
-        xb, yb = pt.balls(prec)
-        with precision(prec):
-            r = acb(self.params[2])
-            z = 1 / (xb * xb + yb * yb - r * xb * yb).sqrt()
-            vals = (xb * z, yb * z, z)
+        """(X/c', Y/c', Z/c') as decimal strings with ``digits`` correct significant digits:
+        Z/c' = 1/sqrt(v), X = x Z, Y = y Z.  Needs a real solution with v = x^2 + y^2 - r x y > 0
+        (decided exactly; ValueError otherwise).  X or Y is exactly 0 where x or y is.
+        """
         from .algebraic import ball_to_decimal
-        return tuple(ball_to_decimal(v.real, digits) for v in vals)
+        if not pt.is_real:
+            raise ValueError("distances of a non-real solution")
+        r = self.params[2]
+        if pt.sign([fmpq_poly([0, 0, 1]), fmpq_poly([0, -r]), fmpq_poly([1])]) <= 0:
+            raise ValueError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
+        need = digits * 3.33 + 8
+        zero = [pt.x.sign() == 0, pt.sign([fmpq_poly([0]), fmpq_poly([1])]) == 0, False]
+        prec = int(need) + 40
+        while True:
+            xb, yb = pt.balls(prec)
+            with precision(prec + 16):
+                xr, yr = xb.real, yb.real
+                z = 1 / (xr * xr + yr * yr - arb(r) * xr * yr).sqrt()
+                vals = (xr * z, yr * z, z)
+            if all(zr or (v.is_finite() and v.rel_accuracy_bits() > need) for v, zr in zip(vals, zero)):
+                return tuple("0" if zr else ball_to_decimal(v, digits) for v, zr in zip(vals, zero))
+            prec *= 2
+            if prec > 1 << 20:
+                raise ArithmeticError("could not reach the requested accuracy")
 
     def __repr__(self) -> str:
         return (f"SolveResult(params={self.params}, components={self.components}, sets={self.triangular_sets}, "
@@ -360,7 +376,9 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
     result.table1 = _table1_check(cls, result)
     for row in result.table1:
         if row["exceeded"]:
-            result.warnings.append(f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']}")
+            msg = f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']} at {params}"
+            result.warnings.append(msg)
+            _warnings.warn(msg, RuntimeWarning, stacklevel=2)
     if verify:
         from .oracle import check_against_oracle
         check_against_oracle(result)

@@ -290,3 +290,32 @@ def test_isolated_solution_next_to_a_curve_has_a_multiplicity():
     d = result_to_dict(res)
     assert d["solutions"] == [{"x": "1", "y": "1", "multiplicity": 1}]
     assert [pt.multiplicity for pt in res.points] == [1]
+
+
+def test_distances_are_correct_digits_and_refuse_v_not_positive():
+    # X/c', Y/c', Z/c' were printed from one fixed-precision ball: at v = 1e-40 they came out as
+    # '0' (cancellation), and at v < 0 as '0' instead of an error
+    x = y = fmpq(1)
+    p, q = fmpq(1, 3), fmpq(1, 5)
+    for r, ok in ((fmpq(2) - fmpq(1, 10 ** 40), True), (fmpq(2) + fmpq(1, 10 ** 40), False)):
+        v = x * x + y * y - r * x * y
+        res = solve(p, q, r, (y * y - p * y + 1) / v, (x * x - q * x + 1) / v)
+        pt = next(s for s in res.real_solutions if s.x.rational == 1 and s.y.rational == 1)
+        if ok:
+            assert res.distances(pt, 30) == ("1" + "0" * 20 + "." + "0" * 9,) * 3    # 1 / sqrt(1e-40)
+        else:
+            with pytest.raises(ValueError, match="v = "):
+                res.distances(pt, 30)
+    res = solve(0, "1/2", 0, "1/3", "2/3")
+    X, Y, Z = res.distances(res.solutions[0], 25)
+    assert Z.startswith("0.210818510677891955") and len(X.replace("0.", "", 1)) == 25
+
+
+def test_table1_bound_exceeded_is_loud(monkeypatch):
+    import dataclasses
+    import importlib
+    S = importlib.import_module("p3p_classify.solve")
+    monkeypatch.setitem(S.TABLE_BY_NAME, "TS1", dataclasses.replace(S.TABLE_BY_NAME["TS1"], bound=3))
+    with pytest.warns(RuntimeWarning, match="TABLE 1 BOUND EXCEEDED"):
+        res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4")
+    assert res.table1[0]["exceeded"] and any("EXCEEDED" in w for w in res.warnings)
