@@ -70,6 +70,29 @@ def oracle_solutions(P1, P2):
     raise ArithmeticError("no separating shear found")
 
 
+def _isolated_next_to_curve(P1, P2):
+    """Isolated solutions when P1 = g H1, P2 = g H2 share g: the crossing of the cofactor lines
+    H1, H2 (both conics have total degree 2), unless it lies on g.  As (x, y, multiplicity)."""
+    g = P1.gcd(P2)
+    H1, H2 = P1 / g, P2 / g
+    if H1.total_degree() != 1 or H2.total_degree() != 1:
+        return []          # one cofactor is a constant: every common zero lies on g
+    (a1, b1, c1), (a2, b2, c2) = (_line(H) for H in (H1, H2))
+    det = a1 * b2 - a2 * b1
+    if det == 0:
+        return []          # parallel lines
+    x0, y0 = (b1 * c2 - b2 * c1) / det, (a2 * c1 - a1 * c2) / det
+    if g(x0, y0) == 0:
+        return []
+    return [(roots_of(fmpq_poly([-x0, 1]))[0], roots_of(fmpq_poly([-y0, 1]))[0], 1)]
+
+
+def _line(H):
+    """(a, b, c) with H = a x + b y + c."""
+    d = H.to_dict()
+    return d.get((1, 0), 0), d.get((0, 1), 0), d.get((0, 0), 0)
+
+
 def _key(num):
     return (tuple(int(c) for c in num.poly.coeffs()),)
 
@@ -82,8 +105,8 @@ def check_against_oracle(result) -> None:
     if sols is None:
         if not result.infinite:
             raise OracleMismatch(f"oracle finds a curve of solutions at {result.params}, engine does not")
-        return
-    if result.infinite:
+        sols = _isolated_next_to_curve(P1, P2)
+    elif result.infinite:
         raise OracleMismatch(f"engine reports a curve at {result.params}, oracle does not")
     if len(sols) != len(result.points):
         raise OracleMismatch(f"{len(result.points)} engine solutions vs {len(sols)} oracle solutions at "

@@ -319,3 +319,13 @@ def test_table1_bound_exceeded_is_loud(monkeypatch):
     with pytest.warns(RuntimeWarning, match="TABLE 1 BOUND EXCEEDED"):
         res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4")
     assert res.table1[0]["exceeded"] and any("EXCEEDED" in w for w in res.warnings)
+
+
+def test_verify_also_checks_isolated_solutions_next_to_a_curve():
+    # verify=True returned as soon as both routes saw a curve: a missing isolated point passed
+    from p3p_classify.oracle import OracleMismatch
+    res = solve(-1, -1, -1, 1, 1)
+    check_against_oracle(res)
+    res.points = []
+    with pytest.raises(OracleMismatch):
+        check_against_oracle(res)
