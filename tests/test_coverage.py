@@ -10,7 +10,9 @@ otherwise); at least one set must apply; no Table 1 bound may be exceeded.  Cate
 * random rational scenes (exact generator), whose true solution must be found;
 * random parameters through a known rational solution, which must be found;
 * double solutions (det J = 0, the danger cylinder for real scenes): multiplicity >= 2;
-* the certified fast path against the exact route, digit for digit.
+* the certified fast path against the exact route, digit for digit;
+* near-degenerate instances (almost double roots, roots or v almost 0, huge or tiny parameters):
+  engine, exact route and oracle agree.
 """
 import importlib
 import random
@@ -149,3 +151,72 @@ def test_double_point_sampler_vanishes_the_jacobian():
         pt, (x, y) = double_point(rng)
         P1, P2 = es_polynomials(pt)
         assert P1(x, y) == 0 and P2(x, y) == 0 and jacobian(P1, P2)(x, y) == 0
+
+
+# ---- near-degenerate instances for the certified fast path (review of issue 3) --------------------
+#
+# Where two roots almost coincide, a root, y or v is almost 0, or the parameters are huge or tiny,
+# the fast path either certifies or hands over to the exact route; either way the answer must be
+# the exact route's (digit for digit) and the oracle's (solutions and multiplicities).
+
+_EPS = [fmpq(1, 10 ** k) for k in (8, 16, 30, 45, 60, 100)]
+
+
+def _perturb(rng, params):
+    p = list(params)
+    i = rng.randrange(5)
+    p[i] += rng.choice(_EPS) * rng.choice((1, -1)) * (1 + abs(p[i]))
+    return tuple(p)
+
+
+def _near_v_zero(rng):
+    from p3p_classify.strata import small_rational
+    while True:
+        x, y = small_rational(rng, 1, 5, 7), small_rational(rng, 1, 5, 7)
+        if x == 0 or y == 0:
+            continue
+        r = (x * x + y * y) / (x * y) + rng.choice(_EPS) * rng.choice((1, -1))
+        p, q = small_rational(rng, -3, 3, 7), small_rational(rng, -3, 3, 7)
+        v = x * x + y * y - r * x * y
+        return p, q, r, (y * y - p * y + 1) / v, (x * x - q * x + 1) / v
+
+
+def _huge_tiny(rng):
+    from p3p_classify.strata import small_rational
+    big, tiny = fmpq(10 ** 200, 7), fmpq(1, 10 ** 200)
+    return tuple(rng.choice((big, -big, tiny, -3 * tiny, small_rational(rng), small_rational(rng))) for _ in range(5))
+
+
+NEAR_DEGENERATE = {
+    "perturbed double solution": lambda rng: _perturb(rng, double_point(rng)[0]),
+    "x near 0": lambda rng: through_point(rng, x=rng.choice(_EPS) * rng.choice((1, -1)))[0],
+    "y near 0": lambda rng: through_point(rng, y=rng.choice(_EPS) * rng.choice((1, -1)))[0],
+    "x = 0, perturbed": lambda rng: _perturb(rng, through_point(rng, x=fmpq(0))[0]),
+    "y = 0, perturbed": lambda rng: _perturb(rng, through_point(rng, y=fmpq(0))[0]),
+    "v near 0": _near_v_zero,
+    "huge and tiny parameters": _huge_tiny,
+}
+
+
+def _near_degenerate(name, n, seed):
+    from p3p_classify.classify import classify_point
+    rng = random.Random(seed)
+    for _ in range(n):
+        pt = NEAR_DEGENERATE[name](rng)
+        res = _check(pt)
+        exact = solve_module._solve_exact(pt, classify_point(pt))
+        exact.realizable, exact.table1 = res.realizable, res.table1
+        got, want = result_to_dict(res, 30), result_to_dict(exact, 30)
+        want["warnings"] = got["warnings"]
+        assert got == want, pt
+
+
+@pytest.mark.parametrize("name", list(NEAR_DEGENERATE))
+def test_near_degenerate_instances_agree_with_exact_route_and_oracle(name):
+    _near_degenerate(name, 15, seed=11)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(NEAR_DEGENERATE))
+def test_near_degenerate_instances_agree_long(name):
+    _near_degenerate(name, 400, seed=12)
