@@ -38,7 +38,7 @@ def _cmd_solve(ns) -> int:
         return 2
     d = result_to_dict(res, ns.digits, ns.exact)
     if ns.json:
-        print(json.dumps(d, indent=2))
+        print(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
         return 0
     shown = [v.strip() for v in ns.params]
     print("parameters      " + " ".join(f"{k}={v}" for k, v in zip(KEYS, shown)))

@@ -213,3 +213,12 @@ def test_solve_text_output_for_a_curve_and_a_bound():
     out = run("solve", "-1", "1", "1", "1", "1")
     assert out.returncode == 0
     assert "INFINITE" in out.stdout and "no bound" in out.stdout and "<= None" not in out.stdout
+
+
+def test_solve_json_has_every_batch_field():
+    out = run("solve", "0", "1/2", "0", "1/3", "2/3", "--json")
+    line = run("batch", "-", stdin='{"p":0,"q":"1/2","r":0,"a":"1/3","b":"2/3"}\n')
+    d, row = json.loads(out.stdout), json.loads(line.stdout)
+    assert set(d) == set(row) >= {"components", "triangular_sets", "n_complex", "n_real", "infinite", "solutions",
+                                  "vanishing", "realizable", "table1", "error"}
+    assert d == row
