@@ -86,8 +86,8 @@ def _cmd_derive(ns) -> int:
     return 0 if ok else 1
 
 
-def _digits(text: str) -> int:
-    """--digits N: a positive number of significant digits."""
+def positive_int(text: str) -> int:
+    """argparse type for --digits N, --workers K: an integer >= 1."""
     try:
         n = int(text)
     except ValueError:
@@ -102,7 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True)
     s = sub.add_parser("solve", help="classify and solve one instance")
     s.add_argument("params", nargs=5, metavar=("P", "Q", "R", "A", "B"))
-    s.add_argument("--digits", type=_digits, default=30, help="significant digits of each decimal (default 30)")
+    s.add_argument("--digits", type=positive_int, default=30, help="significant digits of each decimal (default 30)")
     s.add_argument("--json", action="store_true")
     s.add_argument("--exact", action="store_true", help="include defining polynomials and isolating intervals")
     s.add_argument("--verify", action="store_true", help="cross-check with the independent route")
@@ -110,7 +110,7 @@ def build_parser() -> argparse.ArgumentParser:
     bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects")
     bt.add_argument("input")
     bt.add_argument("-o", "--output", default="-")
-    bt.add_argument("--digits", type=_digits, default=30, help="significant digits of each decimal (default 30)")
+    bt.add_argument("--digits", type=positive_int, default=30, help="significant digits of each decimal (default 30)")
     bt.add_argument("--exact", action="store_true")
     bt.add_argument("--workers", type=int, default=1, help="processes to spread the lines over (order is kept)")
     bt.add_argument("--progress", choices=("auto", "always", "never"), default="auto",

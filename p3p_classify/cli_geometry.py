@@ -83,24 +83,14 @@ def cmd_generate(ns) -> int:
     return 0
 
 
-def _positive_int(text: str) -> int:
-    import argparse
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
 def add_commands(sub) -> None:
+    from .cli import positive_int
     from .generator import KINDS
     pb = sub.add_parser("pose-batch", help="solve a JSON-lines file of scenes (world + bearings or pixels + K)")
     pb.add_argument("input")
     pb.add_argument("-o", "--output", default="-")
-    pb.add_argument("--digits", type=_positive_int, default=30, help="significant digits of every number (default 30)")
-    pb.add_argument("--workers", type=_positive_int, default=1, help="processes to spread the lines over (order is kept)")
+    pb.add_argument("--digits", type=positive_int, default=30, help="significant digits of every number (default 30)")
+    pb.add_argument("--workers", type=positive_int, default=1, help="processes to spread the lines over (order is kept)")
     pb.add_argument("--progress", choices=("auto", "always", "never"), default="auto")
     pb.set_defaults(func=cmd_pose_batch)
     g = sub.add_parser("generate", help="write exact rational scenes with ground truth")
