@@ -21,14 +21,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from decimal import Decimal, localcontext
 from functools import cmp_to_key
 
 from flint import acb, arb, fmpq, fmpq_poly
 
 from . import linalg as la
 from .algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
-                        primitive, select_root)
+                        primitive, rational_digits, select_root)
 from .geometry import Scene, rational_sqrt
 from .solve import SolveResult, solve_point
 
@@ -37,10 +36,7 @@ __all__ = ["Pose", "SceneResult", "solve_scene", "poses_from", "rodrigues"]
 
 def _decimal(value, digits: int) -> str:
     if isinstance(value, fmpq):
-        with localcontext() as c:
-            c.prec = digits
-            d = Decimal(int(value.p)) / Decimal(int(value.q))
-        return format(d, "f") if abs(d.adjusted()) < 25 else str(d)
+        return rational_digits(value, digits)
     if value.contains(0) and not value.rad() == 0:
         # only absolute accuracy (see _tight): the midpoint's digits would be noise
         return f"0E-{digits + 3}"
