@@ -48,7 +48,7 @@ from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 from . import linalg as la
 from .algebraic import ball_to_decimal
 from .decomposition import CONDITIONS
-from .geometry import GeometryError, danger_cylinder_distance, rational_sqrt, scene, unit_from_stereo
+from .geometry import GeometryError, danger_cylinder_distance, near_unit, rational_sqrt, scene, unit_from_stereo
 from .numbers import to_rational
 from .polynomials import condition_value, full_polynomial
 
@@ -209,13 +209,7 @@ def _view_rotation(units):
 
 def _approx_unit(m):
     """A rational unit vector close to m/|m| (inverse stereographic projection)."""
-    from .geometry import _near_rational
-    from flint import arb
-    n = sum(arb(c) * arb(c) for c in m).sqrt()
-    u = [arb(c) / n for c in m]
-    pole = -1 if u[2] >= 0 else 1
-    den = 1 - pole * u[2]
-    return unit_from_stereo(_near_rational(u[0] / den, 3), _near_rational(u[1] / den, 3), pole)
+    return near_unit(m, 3)[0]
 
 
 def _finish(kind, units, depths, rng, perturb=None, extra=None):

@@ -38,7 +38,7 @@ from .numbers import InputError, to_rational
 from .polynomials import condition_value, full_polynomial
 
 __all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo", "DEFAULT_ANGLE_TOL",
-           "exact_vanishing", "circumcircle", "danger_cylinder_distance"]
+           "exact_vanishing", "circumcircle", "danger_cylinder_distance", "near_unit"]
 
 DEFAULT_ANGLE_TOL = fmpq(1, 10**30)   # radians, for rationalised bearings
 NAMES = "ABCD"
@@ -203,19 +203,27 @@ def _rationalise(f, tol: fmpq):
     while True:
         prec = 2 * bits + 64
         with precision(prec):
-            fb = [arb(c) for c in f]
-            n = sum(c * c for c in fb).sqrt()
-            u = [c / n for c in fb]
-            pole = -1 if u[2] >= 0 else 1           # project from the pole farthest from u
-            den = 1 - pole * u[2]
-            st = [_near_rational(c / den, bits // 2 + 2) for c in (u[0], u[1])]
-            w = unit_from_stereo(st[0], st[1], pole)
+            w, u = near_unit(f, bits // 2 + 2)
             # x * x, not x ** 2: python-flint's arb power is NaN on a ball that contains 0
             chord = arb(_upper(sum((arb(wc) - uc) * (arb(wc) - uc) for wc, uc in zip(w, u)))).sqrt()
             upper = _upper(2 * (chord / 2).asin())
         if upper <= tol:
             return w, upper
         bits += 16
+
+
+def near_unit(f, den_bits: int):
+    """(w, u): u = f/|f| in balls at the working precision, and w a rational unit vector near it.
+
+    w is the inverse stereographic image of the best rational approximations (denominators
+    <= 2^den_bits) of u's stereographic coordinates, projected from the pole farther from u.
+    """
+    fb = [arb(c) for c in f]
+    n = sum(c * c for c in fb).sqrt()
+    u = [c / n for c in fb]
+    pole = -1 if u[2] >= 0 else 1
+    den = 1 - pole * u[2]
+    return unit_from_stereo(_near_rational(u[0] / den, den_bits), _near_rational(u[1] / den, den_bits), pole), u
 
 
 def _near_rational(x: arb, den_bits: int) -> fmpq:
