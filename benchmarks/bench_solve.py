@@ -3,7 +3,7 @@
     python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 5] [--batch-lines 20000]
 
 Instances are random rational scenes (exact: rational unit bearings and depths) from
-:mod:`p3p_classify.generator` (kind ``generic``), so every instance has a rational true
+:mod:`p3p_classify.geometry.generator` (kind ``generic``), so every instance has a rational true
 solution and a quartic with a rational root.  Per instance and method the best of
 ``--repeat`` runs is kept (the methods are interleaved instance by instance, so load from
 other processes hits them alike); the table shows the median and 90th percentile over the
@@ -36,23 +36,23 @@ sys.path.insert(0, ROOT)
 
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly  # noqa: E402
 
-from p3p_classify.algebraic import precision  # noqa: E402
-from p3p_classify.points import in_y  # noqa: E402
-from p3p_classify.report import result_to_dict  # noqa: E402
-from p3p_classify.solve import solve_point  # noqa: E402
+from p3p_classify.exact.algebraic import precision  # noqa: E402
+from p3p_classify.exact.bivariate import in_y  # noqa: E402
+from p3p_classify.io.report import result_to_dict  # noqa: E402
+from p3p_classify.engine.solve import solve_point  # noqa: E402
 
 
 # ---- instances -------------------------------------------------------------------------------------
 
 def instances(n: int, seed: int):
     """(p, q, r, a, b) as fmpq from random rational scenes."""
-    from p3p_classify.generator import generate
+    from p3p_classify.geometry.generator import generate
     rng = random.Random(seed)
     out = []
     for _ in range(n):
         rec = generate("generic", rng)
         out.append(tuple(fmpq(rec["truth"]["params"][k]) for k in "pqrab"))
-    return out, "p3p_classify.generator (kind generic)"
+    return out, "p3p_classify.geometry.generator (kind generic)"
 
 
 # ---- (a) the independent route ---------------------------------------------------------------------
@@ -139,7 +139,7 @@ def engine(params):
 
 
 def quartic_of(params):
-    from p3p_classify.polynomials import compiled
+    from p3p_classify.table.polynomials import compiled
     return compiled("R").specialise_univariate(params).numer()
 
 
@@ -158,7 +158,7 @@ def run_batch(lines, workers: int) -> float:
         with open(src, "w") as fh:
             fh.write("\n".join(lines) + "\n")
         t = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "p3p_classify.cli", "batch", src, "-o", os.devnull,
+        out = subprocess.run([sys.executable, "-m", "p3p_classify", "batch", src, "-o", os.devnull,
                               "--workers", str(workers)], cwd=ROOT, capture_output=True, text=True,
                              env={**os.environ, "PYTHONPATH": ROOT})
         dt = time.perf_counter() - t

@@ -4,7 +4,7 @@ import sys
 
 
 def run(*args, stdin=None):
-    return subprocess.run([sys.executable, "-m", "p3p_classify.cli", *args], input=stdin,
+    return subprocess.run([sys.executable, "-m", "p3p_classify", *args], input=stdin,
                           capture_output=True, text=True, timeout=600)
 
 
@@ -42,7 +42,7 @@ def _isolates(form, decimal, digits):
     from decimal import Decimal
     from fractions import Fraction
     from flint import fmpq, fmpq_poly, fmpz_poly
-    from p3p_classify.algebraic import roots_of
+    from p3p_classify.exact.algebraic import roots_of
     poly = fmpz_poly([int(c) for c in form["polynomial"]])
     lo, hi = (fmpq(*map(int, s.split("/"))) if "/" in s else fmpq(int(s)) for s in form["interval"])
     assert lo <= hi and poly.degree() >= 1
@@ -150,7 +150,7 @@ def test_batch_every_kind_of_bad_line_gets_its_error_and_order_is_kept():
     data += b'{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "id": "\xff"}\r\n'   # not UTF-8: crashed the batch
     data += (good % 13 + "\r\n").encode()
     for workers in ("1", "2"):
-        out = subprocess.run([sys.executable, "-m", "p3p_classify.cli", "batch", "-", "--workers", workers],
+        out = subprocess.run([sys.executable, "-m", "p3p_classify", "batch", "-", "--workers", workers],
                              input=data, capture_output=True, timeout=600)
         assert out.returncode == 0, out.stderr
         # every output line is valid JSON (ints read as text: one has 5000 digits)

@@ -1,12 +1,12 @@
 """Cross-check of the engine against the independent route (evidence, not proof: see docs/decomposition.md).
 
 For each point, every complex solution found by the independent route (shear + resultant +
-factorisation over Q, :mod:`p3p_classify.oracle`) must be found by the table-driven engine
+factorisation over Q, :mod:`p3p_classify.verify.oracle`) must be found by the table-driven engine
 with the same multiplicity, and vice versa (``solve_point(..., verify=True)`` raises
 otherwise); at least one set must apply; no Table 1 bound may be exceeded.  Categories
 (default run, instance counts in :data:`COUNTS`):
 
-* every stratum sampler of :mod:`p3p_classify.strata`, intersections included;
+* every stratum sampler of :mod:`p3p_classify.research.strata`, intersections included;
 * random rational scenes (exact generator), whose true solution must be found;
 * random parameters through a known rational solution, which must be found;
 * double solutions (det J = 0, the danger cylinder for real scenes): multiplicity >= 2;
@@ -20,11 +20,11 @@ import random
 import pytest
 from flint import fmpq
 
-from p3p_classify.report import result_to_dict
-from p3p_classify.solve import solve_point
-from p3p_classify.strata import SAMPLERS, double_point, through_point
+from p3p_classify.io.report import result_to_dict
+from p3p_classify.engine.solve import solve_point
+from p3p_classify.research.strata import SAMPLERS, double_point, through_point
 
-solve_module = importlib.import_module("p3p_classify.solve")
+solve_module = importlib.import_module("p3p_classify.engine.solve")
 
 N_DEFAULT = 200
 COUNTS = {"strata": N_DEFAULT * len(SAMPLERS), "scenes": 1000, "through a point": 1000, "double solutions": 1000,
@@ -65,7 +65,7 @@ def _point_of(res, x, y):
 
 def _scenes(n, seed):
     try:
-        from p3p_classify.generator import generate
+        from p3p_classify.geometry.generator import generate
     except ImportError:
         pytest.skip("no scene generator")
     rng = random.Random(seed)
@@ -109,7 +109,7 @@ def test_double_solutions_have_multiplicity_at_least_two():
 
 def test_fast_path_agrees_with_exact_route_digit_for_digit():
     """Same counts, same physical solutions, same 30 digits, same exact numbers."""
-    from p3p_classify.classify import classify_point
+    from p3p_classify.engine.classify import classify_point
     rng = random.Random(17)
     pts = [pt for pt, _ in _scenes(COUNTS["fast vs exact route"] // 2, seed=3)]
     pts += [tuple(fmpq(rng.randint(-40, 40), rng.randint(1, 12)) for _ in range(5))
@@ -133,7 +133,7 @@ def test_fast_path_agrees_with_exact_route_digit_for_digit():
 
 
 def test_samplers_land_on_their_strata():
-    from p3p_classify.classify import classify_point
+    from p3p_classify.engine.classify import classify_point
     rng = random.Random(3)
     expect = {"K=0": ("K",), "a0=0": ("a0",), "M (TS3)": ("TS3a", "TS3b"), "b=0": ("b",),
               "coplanar rays": ("G",), "K=0,a0=0": ("K", "a0")}
@@ -144,8 +144,8 @@ def test_samplers_land_on_their_strata():
 
 
 def test_double_point_sampler_vanishes_the_jacobian():
-    from p3p_classify.multiplicity import jacobian
-    from p3p_classify.solve import es_polynomials
+    from p3p_classify.engine.multiplicity import jacobian
+    from p3p_classify.engine.solve import es_polynomials
     rng = random.Random(1)
     for _ in range(50):
         pt, (x, y) = double_point(rng)
@@ -170,7 +170,7 @@ def _perturb(rng, params):
 
 
 def _near_v_zero(rng):
-    from p3p_classify.strata import small_rational
+    from p3p_classify.research.strata import small_rational
     while True:
         x, y = small_rational(rng, 1, 5, 7), small_rational(rng, 1, 5, 7)
         if x == 0 or y == 0:
@@ -182,7 +182,7 @@ def _near_v_zero(rng):
 
 
 def _huge_tiny(rng):
-    from p3p_classify.strata import small_rational
+    from p3p_classify.research.strata import small_rational
     big, tiny = fmpq(10 ** 200, 7), fmpq(1, 10 ** 200)
     return tuple(rng.choice((big, -big, tiny, -3 * tiny, small_rational(rng), small_rational(rng))) for _ in range(5))
 
@@ -199,7 +199,7 @@ NEAR_DEGENERATE = {
 
 
 def _near_degenerate(name, n, seed):
-    from p3p_classify.classify import classify_point
+    from p3p_classify.engine.classify import classify_point
     rng = random.Random(seed)
     for _ in range(n):
         pt = NEAR_DEGENERATE[name](rng)

@@ -6,8 +6,8 @@ import sys
 
 import pytest
 
-from p3p_classify import derivation as d
-from p3p_classify.decomposition import POLYNOMIALS, TABLE
+from p3p_classify.derive import checks as d
+from p3p_classify.table.decomposition import POLYNOMIALS, TABLE
 
 ROW = {ts.name: ts for ts in TABLE}
 SUMMARY = re.compile(r"derive --check: (\d+)/(\d+) checks passed "
@@ -15,7 +15,7 @@ SUMMARY = re.compile(r"derive --check: (\d+)/(\d+) checks passed "
 
 
 def _cli(*args, timeout=600):
-    return subprocess.run([sys.executable, "-m", "p3p_classify.cli", "derive", *args],
+    return subprocess.run([sys.executable, "-m", "p3p_classify", "derive", *args],
                           capture_output=True, text=True, timeout=timeout)
 
 
@@ -156,7 +156,7 @@ def test_a_bound_needs_the_curve_carved_out():
 
 def test_curve_components_are_lines():
     """The common factor at a TS15 point with r != 0 is the line b r^2 y + H; e.g. x - y - 1 at (-1, 1, 1, 1, 1)."""
-    from p3p_classify.solve import solve
+    from p3p_classify.engine.solve import solve
     assert d.check_curve_is_a_line()
     assert solve(-1, 1, 1, 1, 1).curves == ["x - y - 1"]
 
@@ -166,7 +166,7 @@ def test_curve_components_are_lines():
 def _ts12_point(rng):
     """a0 = a5 = 0 with p r = 2 q: p = q = 0 (any r), or r = 2s, q = s p; a0 = 0 via a = m^2 b."""
     from flint import fmpq
-    from p3p_classify.strata import small_rational
+    from p3p_classify.research.strata import small_rational
     while True:
         m, kind = small_rational(rng, -3, 3, 5), rng.randrange(3)
         if kind == 0:
@@ -182,7 +182,7 @@ def _ts12_point(rng):
 
 def _ts15_point(rng):
     """R = 0 identically: coplanar rays (G = 0), b (4 - r^2) = 4 - q^2, a (4 - r^2) = q^2 + r^2 - p q r."""
-    from p3p_classify.strata import cos_pair
+    from p3p_classify.research.strata import cos_pair
     while True:
         (cb, sb), (cg, sg) = cos_pair(rng), cos_pair(rng)
         q_, r_ = cb, cg
@@ -196,7 +196,7 @@ def test_unsampled_strata_match_the_oracle(name, sampler):
     """200 exact points on which `name` applies: the engine agrees with the independent route (verify=True)."""
     import random
 
-    from p3p_classify.solve import solve_point
+    from p3p_classify.engine.solve import solve_point
     rng = random.Random(2026)
     hits = tries = 0
     while hits < 200:

@@ -1,12 +1,12 @@
-"""Every erratum of docs/errata.md is a computation in p3p_classify.errata; each must be CONFIRMED.
+"""Every erratum of docs/errata.md is a computation in p3p_classify.errata.computations; each must be CONFIRMED.
 
 The computations read THE TABLE (decomposition.POLYNOMIALS / TABLE), so they fail if the
 table drifts away from what docs/errata.md says (see the drift tests at the end).
 """
 import pytest
 
-from p3p_classify import errata
-from p3p_classify.decomposition import TABLE
+from p3p_classify.errata import computations as errata
+from p3p_classify.table.decomposition import TABLE
 
 
 @pytest.mark.parametrize("name", list(errata.ERRATA))

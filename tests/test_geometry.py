@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 from flint import fmpq
 
-from p3p_classify import linalg as la
-from p3p_classify.decomposition import CONDITIONS
-from p3p_classify.generator import CURVE_KINDS, KINDS, STRATA, UNREACHABLE, cayley, generate
-from p3p_classify.geometry import GeometryError, scene
-from p3p_classify.numbers import InputError
-from p3p_classify.polynomials import condition_value
-from p3p_classify.pose import solve_scene
+from p3p_classify.exact import linalg as la
+from p3p_classify.table.decomposition import CONDITIONS
+from p3p_classify.geometry.generator import CURVE_KINDS, KINDS, STRATA, UNREACHABLE, cayley, generate
+from p3p_classify.geometry.scenes import GeometryError, scene
+from p3p_classify.exact.rationals import InputError
+from p3p_classify.table.polynomials import condition_value
+from p3p_classify.geometry.pose import solve_scene
 
 
 def _truth(rec):
@@ -181,7 +181,7 @@ def test_cayley_is_a_rotation():
 
 
 def _run(*args, stdin=None):
-    return subprocess.run([sys.executable, "-m", "p3p_classify.cli", *args], input=stdin,
+    return subprocess.run([sys.executable, "-m", "p3p_classify", *args], input=stdin,
                           capture_output=True, text=True, timeout=300)
 
 
@@ -226,7 +226,7 @@ def test_exact_vanishing_needs_no_factorisation():
 
 def test_exact_vanishing_uses_independent_radicals():
     # norms 2, 3, 8 (sqrt 8 = 2 sqrt 2): p = 2/sqrt(24) = r = 1/sqrt(6) exactly; p + r and q do not vanish
-    from p3p_classify.geometry import exact_vanishing
+    from p3p_classify.geometry.scenes import exact_vanishing
     got = exact_vanishing((2, 1, 1), (fmpq(2), fmpq(3), fmpq(8)), fmpq(1), fmpq(1), names=("pmr", "ppr", "q"))
     assert got == ["pmr"]
 
@@ -246,7 +246,7 @@ def test_long_double_is_read_exactly():
 
 def test_equal_irrational_depths_are_ordered_by_the_next_depth():
     # mirror-symmetric scene: poses (X, Y, Z) and (X, Z, Y) share an irrational |OA|; ball noise used to order them
-    from p3p_classify.geometry import unit_from_stereo
+    from p3p_classify.geometry.scenes import unit_from_stereo
     uB, uC = unit_from_stereo(fmpq(1, 5), fmpq(1, 6)), unit_from_stereo(fmpq(1, 5), fmpq(-1, 6))
     s = scene([[0, 0, 0], [1, 1, 0], [1, -1, 0]], [[0, 0, 1], uB, uC])
     res = solve_scene(s, digits=15)
@@ -281,8 +281,8 @@ def test_residuals_refine_the_poses():
     # D's bearing within 1e-45 of the bisector of two poses' predictions: the residuals differ by
     # ~1e-45, far below the 10-digit pose balls; the poses must be recomputed to separate them
     from flint import arb
-    from p3p_classify.algebraic import arb_interval, precision
-    from p3p_classify.pose import _pose_at
+    from p3p_classify.exact.algebraic import arb_interval, precision
+    from p3p_classify.geometry.pose import _pose_at
     rec = generate("generic", random.Random(0))
     s = scene(rec["world"], rec["bearings"])
     res = solve_scene(s)
@@ -299,7 +299,7 @@ def test_residuals_refine_the_poses():
 
 
 def test_equal_residuals_are_ambiguous():
-    from p3p_classify.geometry import unit_from_stereo
+    from p3p_classify.geometry.scenes import unit_from_stereo
     uB, uC = unit_from_stereo(fmpq(1, 5), fmpq(1, 6)), unit_from_stereo(fmpq(1, 5), fmpq(-1, 6))
     # mirror-symmetric scene, D on the mirror plane: both poses explain D equally well
     res = solve_scene(scene([[0, 0, 0], [1, 1, 0], [1, -1, 0], [5, 0, 1]], [[0, 0, 1], uB, uC, [1, 0, 7]]))
@@ -308,7 +308,7 @@ def test_equal_residuals_are_ambiguous():
 
 def test_balls_around_zero_print_their_absolute_accuracy():
     from flint import arb
-    from p3p_classify.pose import _decimal
+    from p3p_classify.geometry.pose import _decimal
     assert _decimal(arb(0, 1e-40), 30) == "0E-33" and _decimal(arb(0), 30) == "0"
     with pytest.raises(ValueError, match="digits"):
         solve_scene(scene([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 1], [0, 3, 4], [3, 0, 4]]), digits=0)
@@ -322,7 +322,7 @@ def test_pose_batch_rejects_bad_digits():
 @pytest.mark.parametrize("angle", [np.pi, np.pi - 1e-7, np.pi - 1e-3, 2.7, 1.0, 1e-9, 0.0])
 def test_rodrigues_at_every_angle(angle):
     # near pi the axis used to come out wrong for axes off the coordinate axes (0.6 error in R)
-    from p3p_classify.pose import rodrigues
+    from p3p_classify.geometry.pose import rodrigues
     rng = np.random.default_rng(1)
     for axis in [np.array([1.0, 1.0, 0.0]), np.array([1.0, -2.0, 3.0])] + list(rng.normal(size=(20, 3))):
         k = axis / np.linalg.norm(axis)

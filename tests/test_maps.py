@@ -6,8 +6,8 @@ import pytest
 from flint import fmpq
 
 from p3p_classify import solve
-from p3p_classify.maps import count_map, grid
-from p3p_classify.numbers import InputError
+from p3p_classify.research.maps import count_map, grid
+from p3p_classify.exact.rationals import InputError
 
 
 def test_cells_are_exact_solves():
@@ -47,7 +47,7 @@ def test_bad_map_requests(kwargs, message):
 def test_map_command_writes_csv_and_png(tmp_path):
     pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
     csv, png = tmp_path / "m.csv", tmp_path / "m.png"
-    out = subprocess.run([sys.executable, "-m", "p3p_classify.cli", "map", "--fixed", "p=1/2,q=1/2,r=1/2",
+    out = subprocess.run([sys.executable, "-m", "p3p_classify", "map", "--fixed", "p=1/2,q=1/2,r=1/2",
                           "--x", "a", "1/10", "3", "6", "--y", "b", "1/10", "3", "5", "-o", str(csv), "--png", str(png)],
                          capture_output=True, text=True, timeout=300, env={"MPLBACKEND": "Agg", **__import__("os").environ})
     assert out.returncode == 0, out.stderr

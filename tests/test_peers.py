@@ -8,9 +8,9 @@ import random
 import numpy as np
 import pytest
 
-from p3p_classify.generator import generate
-from p3p_classify.geometry import scene
-from p3p_classify.pose import solve_scene
+from p3p_classify.geometry.generator import generate
+from p3p_classify.geometry.scenes import scene
+from p3p_classify.geometry.pose import solve_scene
 
 cv2 = pytest.importorskip("cv2", reason="the peers extra (opencv-python-headless) is not installed")
 poselib = pytest.importorskip("poselib", reason="the peers extra (poselib) is not installed")

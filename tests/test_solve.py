@@ -4,9 +4,9 @@ import pytest
 
 from flint import fmpq
 
-from p3p_classify.numbers import InputError
-from p3p_classify.oracle import check_against_oracle
-from p3p_classify.solve import solve
+from p3p_classify.exact.rationals import InputError
+from p3p_classify.verify.oracle import check_against_oracle
+from p3p_classify.engine.solve import solve
 
 
 def test_issue_example_multiplicity_is_not_resultant_multiplicity():
@@ -77,7 +77,7 @@ def _random_quartics(n, seed):
 
 
 def test_real_root_count_and_certified_roots_match_exact_isolation():
-    from p3p_classify.algebraic import CertifiedRoot, certified_real_roots, real_root_count, roots_of
+    from p3p_classify.exact.algebraic import CertifiedRoot, certified_real_roots, real_root_count, roots_of
     certified = 0
     for f in _random_quartics(800, seed=4):
         coeffs = tuple(int(c) for c in reversed(f.coeffs()))
@@ -113,7 +113,7 @@ def test_generic_scene_uses_fast_path_and_materialises_lazily():
 def test_fast_path_falls_back_on_a_double_root():
     # det J = 0 at a rational point: the quartic has a double root, so the exact route answers
     import random
-    from p3p_classify.strata import double_point
+    from p3p_classify.research.strata import double_point
     pt, (x, y) = double_point(random.Random(2))
     res = solve(*pt, verify=True)
     assert res._points is not None
@@ -124,9 +124,9 @@ def test_realizability_paths_agree_on_every_stratum():
     """The classifier-reuse path, the standalone path and a direct fmpq reading agree exactly."""
     import random
 
-    from p3p_classify.classify import classify_point
-    from p3p_classify.physical import realizability
-    from p3p_classify.strata import SAMPLERS
+    from p3p_classify.engine.classify import classify_point
+    from p3p_classify.engine.physical import realizability
+    from p3p_classify.research.strata import SAMPLERS
     rng = random.Random(5)
     for name, sampler in SAMPLERS.items():
         for _ in range(40):
@@ -179,7 +179,7 @@ def test_y_of_nearly_equal_solutions_is_separated_at_working_precision():
 
 def test_equality_of_algebraic_numbers_is_not_decided_by_overlapping_balls():
     from flint import acb, arb, fmpz_poly
-    from p3p_classify.algebraic import AlgebraicNumber, compare_real
+    from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real
     f = fmpz_poly([-2, 0, 1])
     plus = AlgebraicNumber(f, acb(arb("1.225", "0.225")), 64)      # [1, 1.45] isolates +sqrt(2)
     minus = AlgebraicNumber(f, acb(arb("-0.15", "1.35")), 64)      # [-1.5, 1.2] isolates -sqrt(2)
@@ -211,7 +211,7 @@ def test_huge_and_tiny_parameters_finish(params):
     import time
     t = time.time()
     res = solve(*params, verify=True)
-    from p3p_classify.report import result_to_dict
+    from p3p_classify.io.report import result_to_dict
     result_to_dict(res, 30)
     assert time.time() - t < 20 and res.n_complex == 4
 
@@ -219,7 +219,7 @@ def test_huge_and_tiny_parameters_finish(params):
 def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
     import random
     from flint import ctx, fmpz_poly
-    from p3p_classify.algebraic import _isolate_spread
+    from p3p_classify.exact.algebraic import _isolate_spread
     rng = random.Random(1)
     for _ in range(150):
         c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))
@@ -246,7 +246,7 @@ def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
     (" -.5e1 ", fmpq(-5)),
 ])
 def test_long_and_exponent_texts_are_read_exactly(text, value):
-    from p3p_classify.numbers import to_rational
+    from p3p_classify.exact.rationals import to_rational
     assert to_rational(text) == value
 
 
@@ -260,7 +260,7 @@ def test_long_and_exponent_texts_are_read_exactly(text, value):
 ])
 def test_rejected_inputs_have_specific_messages(bad, words):
     import time
-    from p3p_classify.numbers import to_rational
+    from p3p_classify.exact.rationals import to_rational
     t = time.time()
     with pytest.raises(InputError, match=words):
         to_rational(bad, "p")
@@ -270,7 +270,7 @@ def test_rejected_inputs_have_specific_messages(bad, words):
 def test_numpy_and_decimal_inputs():
     from decimal import Decimal
     import numpy as np
-    from p3p_classify.numbers import to_rational
+    from p3p_classify.exact.rationals import to_rational
     assert to_rational(np.longdouble(0.5)) == fmpq(1, 2)
     assert to_rational(np.float32(0.1)) == fmpq(13421773, 134217728)
     with pytest.raises(InputError, match="boolean"):
@@ -284,7 +284,7 @@ def test_numpy_and_decimal_inputs():
 def test_isolated_solution_next_to_a_curve_has_a_multiplicity():
     # p = q = r = -1, a = b = 1 (coplanar rays): the line x + y + 1 = 0 solves ES, and so does
     # the isolated physical point (1, 1); its multiplicity was left None (JSON null)
-    from p3p_classify.report import result_to_dict
+    from p3p_classify.io.report import result_to_dict
     res = solve(-1, -1, -1, 1, 1, verify=True)
     assert res.infinite and res.curves == ["x + y + 1"]
     d = result_to_dict(res)
@@ -314,7 +314,7 @@ def test_distances_are_correct_digits_and_refuse_v_not_positive():
 def test_table1_bound_exceeded_is_loud(monkeypatch):
     import dataclasses
     import importlib
-    S = importlib.import_module("p3p_classify.solve")
+    S = importlib.import_module("p3p_classify.engine.solve")
     monkeypatch.setitem(S.TABLE_BY_NAME, "TS1", dataclasses.replace(S.TABLE_BY_NAME["TS1"], bound=3))
     with pytest.warns(RuntimeWarning, match="TABLE 1 BOUND EXCEEDED"):
         res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4")
@@ -323,7 +323,7 @@ def test_table1_bound_exceeded_is_loud(monkeypatch):
 
 def test_verify_also_checks_isolated_solutions_next_to_a_curve():
     # verify=True returned as soon as both routes saw a curve: a missing isolated point passed
-    from p3p_classify.oracle import OracleMismatch
+    from p3p_classify.verify.oracle import OracleMismatch
     res = solve(-1, -1, -1, 1, 1)
     check_against_oracle(res)
     res.points = []

@@ -1,0 +1,2 @@
+"""Package data (read with :mod:`importlib.resources`): ``physical_maxima.json``, the witnesses
+of the physical-maximum search (``python3 -m p3p_classify.errata search``)."""

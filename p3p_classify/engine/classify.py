@@ -1,0 +1,125 @@
+"""Classification: which triangular sets of the table apply at a parameter point.
+
+Everything here is exact: each named condition is evaluated over Q and compared
+with zero (by compiled straight-line integer code: with a common denominator ``den``
+of the parameters, a condition of degree d is ``den^d`` times an integer, see
+:class:`p3p_classify.table.polynomials.IntegerEvaluator`).  Which sets apply depends only on
+which conditions vanish, so that decision is cached per zero pattern.
+
+>>> c = classify(0, "1/2", 0, "1/3", "1/3")
+>>> c.components, c.sets
+([9], ['TS9'])
+>>> c = classify(1, 1, 2, 2, 1)              # K = 0: the quadratic branch and the line x = p/r meet
+>>> c.components, c.sets
+([8, 10], ['TS8', 'TS11'])
+>>> c.values["K"], c.values["a0"]
+(0, -4)
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import lru_cache
+
+from flint import fmpq
+
+from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE, TriangularSet
+from p3p_classify.exact.rationals import to_rationals
+from p3p_classify.table.polynomials import integer_evaluator
+
+__all__ = ["Classification", "classify", "classify_point", "applying_sets", "ConditionValues", "QUARTIC"]
+
+# the seed's nondegeneracy polynomials I0..I8 (I4 = b2 and I6 are not used by the table; see docs/errata.md)
+SEED_CONDITIONS = {"I0": "I0", "I1": "a0", "I2": "b0", "I3": "a5", "I5": "r", "I7": "p", "I8": "I8"}
+
+# the main quartic's coefficients; homogenised to one degree so that den^5 * R has integer coefficients
+QUARTIC = ("a0", "a1", "a2", "a3", "a4")
+
+
+def condition_evaluator():
+    """The compiled evaluator of every condition (a0..a4 share the degree 5)."""
+    return integer_evaluator(CONDITIONS, tuple((n, 5) for n in QUARTIC))
+
+
+class ConditionValues(Mapping):
+    """Exact values of the named conditions at one point: ``values[name]`` is an fmpq.
+
+    Holds the integers ``den^deg * value`` from the compiled evaluator; fmpq values are made on access.
+    """
+
+    __slots__ = ("den", "ints", "_ev")
+
+    def __init__(self, den: int, ints: tuple, evaluator):
+        self.den, self.ints, self._ev = den, ints, evaluator
+
+    def integer(self, name: str) -> int:
+        """``den^deg * value`` (same sign and zero-ness as the value)."""
+        return self.ints[self._ev.index[name]]
+
+    def __getitem__(self, name: str) -> fmpq:
+        i = self._ev.index[name]
+        return fmpq(self.ints[i], self.den ** self._ev.degrees[i])
+
+    def __iter__(self):
+        return iter(self._ev.names)
+
+    def __len__(self) -> int:
+        return len(self._ev.names)
+
+    def __repr__(self) -> str:
+        return "{" + ", ".join(f"{k!r}: {v}" for k, v in self.items()) + "}"
+
+
+def _applies(zero) -> list[TriangularSet]:
+    holds: dict[str, bool] = {}
+    for ts in TABLE:  # `unless` names only rows defined in the table
+        holds[ts.name] = all(c in zero for c in ts.zero) and not any(c in zero for c in ts.nonzero)
+    return [ts for ts in TABLE if holds[ts.name] and not any(holds[u] for u in ts.unless)]
+
+
+def applying_sets(values: Mapping) -> list[TriangularSet]:
+    """The rows of the table whose stratum contains the point with these condition values."""
+    return _applies({c for c in CONDITIONS if values[c] == 0})
+
+
+@lru_cache(maxsize=4096)
+def _decide(zero: frozenset) -> tuple:
+    chosen = _applies(zero)
+    seed_vanishing = [k for k, name in SEED_CONDITIONS.items() if name in zero]
+    vanishing = seed_vanishing + [n for n in CONDITIONS if n in zero and n not in SEED_CONDITIONS.values()]
+    reasons = {ts.name: "; ".join([f"{c} = 0" for c in ts.zero] + [f"{c} != 0" for c in ts.nonzero]
+                                  + [f"not {u}" for u in ts.unless]) for ts in chosen}
+    return (tuple(ts.name for ts in chosen), tuple(sorted({ts.component for ts in chosen})), tuple(vanishing),
+            reasons)
+
+
+@dataclass
+class Classification:
+    params: tuple                       # (p, q, r, a, b) as fmpq
+    values: Mapping                     # every named condition -> exact value
+    sets: list[str] = field(default_factory=list)
+    components: list[int] = field(default_factory=list)
+    vanishing: list[str] = field(default_factory=list)
+    reasons: dict = field(default_factory=dict)
+
+    @property
+    def triangular_sets(self) -> list[TriangularSet]:
+        by_name = {ts.name: ts for ts in TABLE}
+        return [by_name[n] for n in self.sets]
+
+
+_EMPTY = frozenset()
+
+
+def classify_point(params: tuple) -> Classification:
+    ev = condition_evaluator()
+    den, ints = ev.evaluate(params)
+    zero = _EMPTY if 0 not in ints else frozenset(n for n, v in zip(ev.names, ints) if v == 0)
+    sets, components, vanishing, reasons = _decide(zero)
+    return Classification(params, ConditionValues(den, ints, ev), list(sets), list(components), list(vanishing),
+                          dict(reasons))
+
+
+def classify(p, q, r, a, b) -> Classification:
+    """Components and reasons for exact parameters (no solving; cheap)."""
+    return classify_point(to_rationals((p, q, r, a, b), PARAMETERS))

@@ -1,0 +1,281 @@
+"""Solution points of ES at one parameter point, and exact tests on them.
+
+A :class:`Point` is (x, y) with x an :class:`AlgebraicNumber` (root of the
+irreducible ``phi``) and y given either as ``h(x)`` with ``h`` in Q[x] (``y_of_x``) or
+as a root of the quadratic ``c2 y^2 + c1 y + c0`` over Q(x) (``quadratic``), with its
+own isolating ball.  Polynomials in x, y are passed as lists of coefficients in
+Q[x] of y^0, y^1, ... (``in_y`` form).
+"""
+from __future__ import annotations
+
+from flint import acb, fmpq, fmpq_poly
+
+from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
+from p3p_classify.exact.bivariate import evaluate_in_y, in_y, inverse_mod
+
+__all__ = ["Point", "CertifiedPoint"]
+
+
+class Point:
+    """An exact solution (x, y) of ES."""
+
+    __slots__ = ("x", "_phi", "_y_of_x", "quadratic", "_y", "multiplicity", "sets")
+
+    def __init__(self, x: AlgebraicNumber, phi: fmpq_poly, y_of_x=None, quadratic=None, y=None, sets=()):
+        self.x, self._phi = x, phi
+        self._y_of_x = y_of_x         # h with y = h(x), reduced mod phi
+        self.quadratic = quadratic    # (c2, c1, c0) mod phi, y a root of c2 y^2 + c1 y + c0
+        self._y = y                   # AlgebraicNumber for y (computed lazily from y_of_x)
+        self.multiplicity = None
+        self.sets = list(sets)
+
+    @property
+    def phi(self) -> fmpq_poly:
+        """The minimal polynomial of x (over Q)."""
+        return self._phi
+
+    @property
+    def y_of_x(self):
+        """h in Q[x] reduced mod phi with y = h(x), or None when y is a root of ``quadratic``."""
+        return self._y_of_x
+
+    # -- values -------------------------------------------------------------------------
+    @property
+    def y(self) -> AlgebraicNumber:
+        if self._y is None:
+            self._y = image(self.y_of_x, self.x)
+        return self._y
+
+    @property
+    def is_real(self) -> bool:
+        if not self.x.is_real:
+            return False
+        return True if self.y_of_x is not None else self.y.is_real
+
+    def balls(self, prec: int = BASE_PREC):
+        xb = self.x.ball(prec)
+        if self.y_of_x is not None:
+            with precision(prec):
+                return xb, eval_q(self.y_of_x, xb)
+        return xb, self.y.ball(prec)
+
+    # -- exact tests -------------------------------------------------------------------
+    def _reduce(self, E: list[fmpq_poly]) -> list[fmpq_poly]:
+        """E reduced modulo the point's triangular description: [e0] (y in Q(x)) or [e0, e1]."""
+        phi = self.phi
+        if self.y_of_x is not None:
+            total = fmpq_poly([0])
+            for coeff in reversed(E):
+                total = (total * self.y_of_x + coeff) % phi
+            return [total]
+        c2, c1, c0 = self.quadratic
+        inv = inverse_mod(c2, phi)
+        m1, m0 = (-c1 * inv) % phi, (-c0 * inv) % phi   # y^2 = m1 y + m0
+        e1, e0 = fmpq_poly([0]), fmpq_poly([0])
+        for coeff in reversed(E):  # multiply (e1 y + e0) by y, reduce, add coeff
+            e1, e0 = (e1 * m1 + e0) % phi, (e1 * m0 + coeff) % phi
+        return [e0, e1]
+
+    def vanishes(self, E: list[fmpq_poly]) -> bool:
+        """Exactly: does E vanish here?  A ball that excludes 0 answers at once; else the exact test."""
+        xb, yb = self.balls(BASE_PREC)
+        with precision(BASE_PREC):
+            if not evaluate_in_y(E, xb, yb).contains(0):
+                return False
+        return self.is_zero(E)
+
+    def is_zero(self, E: list[fmpq_poly]) -> bool:
+        """Exactly: does the polynomial E vanish at this point?"""
+        red = self._reduce(E)
+        if len(red) == 1 or red[1] == 0:
+            return red[0] == 0
+        e0, e1 = red
+        phi = self.phi
+        ystar = (-e0 * inverse_mod(e1, phi)) % phi     # E = 0 forces y = ystar(x)
+        c2, c1, c0 = self.quadratic
+        if (c2 * ystar * ystar + c1 * ystar + c0) % phi != 0:
+            return False
+        # ystar(x) is one of the two distinct roots of the quadratic: is it ours?
+        prec = BASE_PREC
+        while True:
+            xb, yb = self.balls(prec)
+            with precision(prec):
+                sb = eval_q(ystar, xb)
+                other = -eval_q(c1, xb) / eval_q(c2, xb) - yb
+            mine, theirs = sb.overlaps(yb), sb.overlaps(other)
+            if mine != theirs:
+                return mine
+            prec *= 2
+
+    def sign(self, E: list[fmpq_poly]) -> int:
+        """Exact sign of a real polynomial E at a real point: ball first, exact zero test if needed."""
+        prec = BASE_PREC
+        checked_zero = False
+        while True:
+            xb, yb = self.balls(prec)
+            with precision(prec):
+                v = evaluate_in_y(E, xb, yb).real
+            if v > 0:
+                return 1
+            if v < 0:
+                return -1
+            if not checked_zero:
+                if self.is_zero(E):
+                    return 0
+                checked_zero = True
+            prec *= 2
+
+    def same_as(self, other: "Point") -> bool:
+        if not self.x.equals(other.x):
+            return False
+        if self.y_of_x is not None and other.y_of_x is not None:
+            return (self.y_of_x - other.y_of_x) % self.phi == 0
+        return self.y.equals(other.y)
+
+    def digits(self, n: int = 30) -> tuple[str, str]:
+        return self.x.digits(n), self.y.digits(n) if self.y_of_x is None else _lin_digits(self, n)
+
+    def __repr__(self) -> str:
+        if self.is_real:
+            xs, ys = self.digits(12)
+            return f"Point(x={xs}, y={ys}, multiplicity={self.multiplicity})"
+        return f"Point(complex, x={self.x!r})"
+
+
+def _lin_digits(point: Point, n: int) -> str:
+    """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
+    from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
+    if point.x.rational is not None:
+        return rational_digits(point.y_of_x(point.x.rational), n)
+    if point.y_of_x.degree() <= 0:          # y rational although x is not
+        return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
+    prec = int(n * 3.33) + 40
+    while True:
+        _, yb = point.balls(prec)
+        yr = yb.real
+        if yr.is_exact() and yr == 0:
+            return point.y.digits(n)
+        if yr.rel_accuracy_bits() > n * 3.33 + 8:
+            return ball_to_decimal(yr, n)
+        prec *= 2
+        if prec > 1 << 14:   # y = 0 exactly with x irrational: defer to the exact number
+            return point.y.digits(n)
+
+
+class CertifiedPoint(Point):
+    """A real solution of the main branch TS1 found by the certified fast path.
+
+    x is a :class:`~p3p_classify.exact.algebraic.CertifiedRoot` of the main quartic; on TS1,
+    y = -Q(x) / (b (r x - p)) exactly (``L = b p1 + (1 - a) p2`` is in the ideal of ES, and
+    b (r x - p) vanishes at no root of R because r^4 R(p/r) = K^2 != 0).  Balls of y come
+    from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x) mod phi) are
+    computed only when asked for.  ``physical`` is decided by the caller from certified balls.
+    """
+
+    __slots__ = ("_q", "_lin", "_yball", "_ykind", "physical", "siblings")
+
+    def __init__(self, x, qcoeffs: tuple, lin: tuple, yball, prec: int, sets=("TS1",)):
+        self.x, self._phi, self._y_of_x, self.quadratic, self._y = x, None, None, None, None
+        self.sets = list(sets)
+        self._q = qcoeffs        # (q2, q1, q0) fmpq: Q = q2 x^2 + q1 x + q0
+        self._lin = lin          # (l1, l0) fmpq: b (r x - p) = l1 x + l0
+        self._yball = (prec, yball)
+        self._ykind = None       # None: unknown, else ("rational", fmpq) or ("irrational",)
+        self.multiplicity = 1
+        self.physical = None
+        self.siblings = None     # every real solution of the instance (set by the solver)
+
+    def _eval_y(self, xb):
+        (q2, q1, q0), (l1, l0) = self._q, self._lin
+        return -((xb * q2 + q1) * xb + q0) / (xb * l1 + l0)
+
+    # -- exact forms, lazily --------------------------------------------------------------
+    @property
+    def phi(self) -> fmpq_poly:
+        if self._phi is None:
+            self._phi = fmpq_poly(self.x.poly)
+        return self._phi
+
+    @property
+    def y_of_x(self):
+        if self._y_of_x is None:
+            phi = self.phi
+            (q2, q1, q0), (l1, l0) = self._q, self._lin
+            num = fmpq_poly([-q0, -q1, -q2]) % phi
+            self._y_of_x = (num * inverse_mod(fmpq_poly([l0, l1]) % phi, phi)) % phi
+        return self._y_of_x
+
+    @property
+    def y(self) -> AlgebraicNumber:
+        if self._y is None:
+            rat = self.y_rational()
+            if rat is not None:
+                from p3p_classify.exact.algebraic import primitive
+                self._y = AlgebraicNumber(primitive(fmpq_poly([-rat, 1])), acb(rat), BASE_PREC)
+            else:
+                self._y = image(self.y_of_x, self.x)
+        return self._y
+
+    def y_rational(self):
+        """y as an fmpq when rational, else None -- decided exactly.
+
+        x rational: y = -Q(x)/(b (r x - p)) in Q.  x irrational: if y were a rational y*, then
+        p1(., y*), p2(., y*) in Q[x] vanish at x, hence at its real conjugate x' != x (x has
+        degree 2 then), so (x', y*) would be another real solution with the same y.  So y is
+        irrational once its ball is disjoint from the y-balls of all other real solutions;
+        otherwise the exact forms decide.
+        """
+        if self._ykind is None:
+            xr = self.x.rational
+            if xr is not None:
+                (q2, q1, q0), (l1, l0) = self._q, self._lin
+                self._ykind = ("rational", -((q2 * xr + q1) * xr + q0) / (l1 * xr + l0))
+            else:
+                yb = self._yball[1]
+                others = self.siblings
+                if others is not None and all(not yb.overlaps(o._yball[1]) for o in others if o is not self):
+                    self._ykind = ("irrational",)
+                else:
+                    h = self.y_of_x
+                    self._ykind = ("rational", h[0]) if h.degree() <= 0 else ("irrational",)
+        return self._ykind[1] if self._ykind[0] == "rational" else None
+
+    # -- values -------------------------------------------------------------------------
+    @property
+    def is_real(self) -> bool:
+        return True
+
+    def balls(self, prec: int = BASE_PREC):
+        have, yb = self._yball
+        if prec <= have:
+            return self.x.ball(have), yb
+        xb = self.x.ball(prec)
+        with precision(prec + 16):
+            yb = acb(self._eval_y(xb.real))
+        self._yball = (prec, yb)
+        return xb, yb
+
+    def same_as(self, other: "Point") -> bool:
+        return self is other or super().same_as(other)
+
+    def digits(self, n: int = 30) -> tuple[str, str]:
+        from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
+        x = self.x
+        xr = x.rational
+        need = n * 3.33 + 8
+        if xr is not None:
+            xs = rational_digits(xr, n)
+        else:
+            xb = x._ball.real
+            xs = ball_to_decimal(xb, n) if xb.rel_accuracy_bits() > need else x.digits(n)
+        yr = self.y_rational()
+        if yr is not None:
+            return xs, rational_digits(yr, n)
+        prec, yb = self._yball
+        while True:
+            if yb.real.rel_accuracy_bits() > need:
+                return xs, ball_to_decimal(yb.real, n)
+            prec *= 2
+            if prec > 1 << 16:
+                raise ArithmeticError("could not reach the requested accuracy")
+            _, yb = self.balls(prec)

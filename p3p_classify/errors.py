@@ -1,0 +1,58 @@
+"""The exceptions p3p_classify raises on purpose, under one base class.
+
+Every error the library raises deliberately is a :class:`P3PError`; anything else that
+escapes is a bug.  The command line maps them to exit codes and JSON lines carry their
+message in ``"error"`` (see :data:`EXIT_CODES`).
+
+* :class:`InputError` (also a ``ValueError``): a value that is not an exact number, a
+  zero denominator, wrong shapes or keys, a value beyond a documented limit;
+* :class:`GeometryError` (an ``InputError``): world points or bearings that are no P3P
+  scene (coincident or collinear points, a zero bearing, ...);
+* :class:`PrecisionError` (also an ``ArithmeticError``): a refinement stopped at a cap
+  that protects the caller (the answer would need more precision than allowed);
+* :class:`InternalError` (also a ``RuntimeError``): a self-check failed (two routes
+  disagree, a root was lost).  This is a bug in p3p_classify: please report it.
+
+>>> issubclass(GeometryError, InputError), issubclass(PrecisionError, P3PError)
+(True, True)
+"""
+from __future__ import annotations
+
+__all__ = ["P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError", "EXIT_CODES", "exit_code"]
+
+
+class P3PError(Exception):
+    """Base class of every error p3p_classify raises on purpose."""
+
+
+class InputError(P3PError, ValueError):
+    """A value the library cannot read as an exact rational number, or input of the wrong shape."""
+
+
+class GeometryError(InputError):
+    """Input that is not a valid P3P scene (shapes, coincident/collinear points, ...)."""
+
+
+class PrecisionError(P3PError, ArithmeticError):
+    """A refinement reached a cap that protects the caller (not a property of the input)."""
+
+
+class InternalError(P3PError, RuntimeError):
+    """A failed self-check inside p3p_classify (a bug: the input is not at fault)."""
+
+
+#: Exit status of the command line for each error class (most specific first);
+#: 1 is a failed check (``derive --check``), 130 an interrupt.
+EXIT_CODES = ((GeometryError, 2), (InputError, 2), (PrecisionError, 3), (InternalError, 4), (P3PError, 4))
+
+
+def exit_code(error: BaseException) -> int:
+    """The command line's exit status for ``error``.
+
+    >>> exit_code(InputError("bad")), exit_code(InternalError("bug"))
+    (2, 4)
+    """
+    for cls, code in EXIT_CODES:
+        if isinstance(error, cls):
+            return code
+    return 4

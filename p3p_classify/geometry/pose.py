@@ -1,0 +1,327 @@
+"""Solutions of ES -> camera poses, and fourth-point selection.
+
+For a physical solution (x, y): Z = c'/sqrt(v) with v = x^2 + y^2 - r x y, X = x Z,
+Y = y Z are the distances |OA|, |OB|, |OC|; the camera-frame points are
+P_i = depth_i * u_i (u_i the unit bearings).  The rotation is the unique linear map
+sending the world triangle frame [B-A, C-A, (B-A)x(C-A)] to the camera one (the two
+triangles are congruent, so it is a rotation), and t = P_A - R A:
+``x_cam = R X_world + t`` as in OpenCV and PoseLib.  All of it is exact rational
+arithmetic when the depths and unit bearings are rational (scenes from
+:mod:`p3p_classify.geometry.generator`), and certified ball arithmetic otherwise.
+
+>>> from p3p_classify.geometry.scenes import scene
+>>> s = scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [1, 2, 3]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]])
+>>> res = solve_scene(s)                  # camera at the origin, R = I, t = 0
+>>> [pose.depths[:3] for pose in res.poses]
+[(4, 7/5, 5), (4, 5, 7/5), (4, 5, 5)]
+>>> res.selected, res.poses[2].R == ((1, 0, 0), (0, 1, 0), (0, 0, 1)), res.poses[2].multiplicity
+(2, True, 2)
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cmp_to_key
+
+from flint import acb, arb, fmpq, fmpq_poly
+
+from p3p_classify.exact import linalg as la
+from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
+                        primitive, rational_digits, select_root)
+from p3p_classify.geometry.fourth_point import select
+from p3p_classify.geometry.scenes import Scene, rational_sqrt
+from p3p_classify.engine.solve import SolveResult, solve_point
+
+__all__ = ["Pose", "SceneResult", "solve_scene", "poses_from", "rodrigues"]
+
+
+def _decimal(value, digits: int) -> str:
+    if isinstance(value, fmpq):
+        return rational_digits(value, digits)
+    if value.contains(0) and not value.rad() == 0:
+        # only absolute accuracy (see _tight): the midpoint's digits would be noise
+        return f"0E-{digits + 3}"
+    return ball_to_decimal(value, digits)
+
+
+def _tight(values, digits: int) -> bool:
+    """Are all balls tight enough for ``digits`` correct significant digits (or exact)?"""
+    for v in values:
+        if isinstance(v, fmpq):
+            continue
+        if not v.is_finite():
+            return False
+        mag = abs(v.mid()) if not v.mid() == 0 else arb(1)
+        if not v.rad() < mag * arb(10) ** (-digits - 3) and not v.rad() < arb(10) ** (-digits - 3):
+            return False
+    return True
+
+
+@dataclass
+class Pose:
+    """One camera pose explaining the scene: ``x_cam = R X_world + t``.
+
+    Entries are fmpq when ``exact``, else certified arb balls at the precision used.
+    """
+    R: tuple
+    t: tuple
+    depths: tuple                 # |OA|, |OB|, |OC| (and |OD| if a fourth point was given)
+    camera_points: tuple
+    exact: bool
+    solution: object              # the Point (x, y) of ES
+    multiplicity: int | None = None
+
+    def as_dict(self, digits: int = 30) -> dict:
+        return {"R": [[_decimal(v, digits) for v in row] for row in self.R],
+                "t": [_decimal(v, digits) for v in self.t],
+                "depths": [_decimal(v, digits) for v in self.depths[:3]],
+                "multiplicity": self.multiplicity, "exact": self.exact}
+
+    def numpy(self):
+        """(R, t) as float64 numpy arrays (3x3 and 3,)."""
+        import numpy as np
+        return (np.array([[float(v) if isinstance(v, fmpq) else float(v.mid()) for v in row] for row in self.R]),
+                np.array([float(v) if isinstance(v, fmpq) else float(v.mid()) for v in self.t]))
+
+    def to_opencv(self):
+        """(rvec, tvec) as OpenCV uses them: Rodrigues vector and translation, float64 (3, 1)."""
+        R, t = self.numpy()
+        return rodrigues(R).reshape(3, 1), t.reshape(3, 1)
+
+    def to_poselib(self):
+        """PoseLib-style (R, t); a ``poselib.CameraPose`` if poselib is installed."""
+        R, t = self.numpy()
+        try:
+            import poselib
+        except ImportError:
+            return R, t
+        pose = poselib.CameraPose()
+        pose.R, pose.t = R, t
+        return pose
+
+
+def rodrigues(R):
+    """Rotation matrix -> rotation vector (axis * angle), as cv2.Rodrigues, in float64.
+
+    The angle is atan2(|w|/2, (tr R - 1)/2) with w the skew part (well conditioned at every
+    angle); near pi the axis comes from the symmetric part, (R + R^T)/2 = cos I + (1 - cos) n n^T.
+    """
+    import numpy as np
+    R = np.asarray(R, dtype=float)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    sin, cos = np.linalg.norm(w) / 2, (np.trace(R) - 1) / 2
+    angle = math.atan2(sin, cos)
+    if sin < 1e-300:
+        if cos > 0:
+            return np.zeros(3)                       # the identity
+    elif cos > -0.9:
+        return w * (angle / (2 * sin))
+    B = ((R + R.T) / 2 - cos * np.eye(3)) / (1 - cos)  # n n^T
+    k = int(np.argmax(np.diag(B)))
+    axis = B[:, k] / math.sqrt(B[k, k])
+    if np.dot(axis, w) < 0:
+        axis = -axis
+    return axis / np.linalg.norm(axis) * angle
+
+
+def _exact_points(s: Scene, pt):
+    """The camera points P_A, P_B, P_C as fmpq vectors when they are rational, else None.
+
+    With u_i = u'_i / sqrt(N) (:meth:`Scene.scaled_units`; N = 1 for rational unit bearings)
+    P = Z' (x u'_A, y u'_B, u'_C) with Z' = Z / sqrt(N), Z'^2 = c'^2 / (N v): rational when x, y
+    and Z' are.  So poses are exact for rational depths, and also for bearings such as
+    (1, 0, 1), (0, 1, 1), (1, 1, 4) with irrational depths but rational camera points.
+    """
+    x, y = pt.x.rational, pt.y.rational
+    if x is None or y is None:
+        return None
+    scaled = s.scaled_units()
+    if scaled is None:
+        return None
+    units, N = scaled
+    r = s.params[2]
+    z = rational_sqrt(s.c2 / (N * (x * x + y * y - r * x * y)))
+    return None if z is None else tuple(la.scale(z * w, u) for w, u in zip((x, y, 1), units))
+
+
+def _pose_at(s: Scene, pt, prec: int, points=None) -> Pose:
+    """The pose of the solution pt: exact if its camera points are rational, else balls at ``prec``."""
+    points = points if points is not None else _exact_points(s, pt)
+    if points is not None:
+        return _pose(s, pt, None, prec, points)
+    return _pose(s, pt, _ball_depths(s, pt, prec), prec)
+
+
+def _pose(s: Scene, pt, depths, prec: int, points=None) -> Pose:
+    with precision(prec):
+        if points is None:
+            units = [s.unit_bearing(i, prec) for i in range(3)]
+            P = [la.scale(d, u) for d, u in zip(depths, units)]
+        else:
+            P = list(points)
+            depths = tuple(_norm(v) for v in P)
+        A, B, C = s.world[:3]
+        eb, ec = la.sub(B, A), la.sub(C, A)
+        Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
+        cb, cc = la.sub(P[1], P[0]), la.sub(P[2], P[0])
+        R = la.matmul(la.columns(cb, cc, la.cross(cb, cc)), Mw)
+        t = la.sub(P[0], la.matvec(R, A))
+        exact = all(isinstance(v, fmpq) for row in R for v in row) and all(isinstance(v, fmpq) for v in t)
+        depths, cams = tuple(depths), tuple(P)
+        if s.has_fourth_point:
+            PD = la.add(la.matvec(R, s.world[3]), t)
+            cams += (PD,)
+            depths += (_norm(PD),)
+    return Pose(R, t, depths, cams, exact, pt, pt.multiplicity)
+
+
+def _norm(v):
+    n2 = la.norm2(v)
+    if isinstance(n2, fmpq):
+        root = rational_sqrt(n2)
+        if root is not None:
+            return root
+        n2 = arb(n2)
+    return n2.nonnegative_part().sqrt()
+
+
+def _ball_depths(s: Scene, pt, prec: int):
+    xb, yb = pt.balls(prec)
+    with precision(prec):
+        x, y, r = xb.real, yb.real, arb(s.params[2])
+        z = (arb(s.c2) / (x * x + y * y - r * x * y)).sqrt()
+        return (x * z, y * z, z)
+
+
+def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
+    """A pose for every physical solution, sorted by |OA|, then |OB| (then |OC|), tight to ``digits``.
+
+    The order is decided exactly (:func:`_compare_poses`): poses with equal |OA| are ordered
+    by |OB| even when |OA| is irrational.
+    """
+    out = []
+    for pt in result.solutions:
+        points = _exact_points(s, pt)
+        prec = int(digits * 3.33) + 64
+        while True:
+            pose = _pose_at(s, pt, prec, points)
+            values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
+            if _tight(values, digits):
+                break
+            prec *= 2
+        out.append(pose)
+    out.sort(key=cmp_to_key(lambda u, v: _compare_poses(s, u, v)))
+    return out
+
+
+# ---- exact order of poses ---------------------------------------------------------------------------
+
+_XYT = None
+
+
+def _xyt():
+    global _XYT
+    if _XYT is None:
+        from flint import fmpq_mpoly_ctx
+        _XYT = fmpq_mpoly_ctx.get(("x", "y", "T"), "lex")
+    return _XYT
+
+
+def _squared_depth(s: Scene, pose: Pose, k: int) -> AlgebraicNumber:
+    """|OA|^2, |OB|^2 or |OC|^2 (k = 0, 1, 2) of a pose as an exact algebraic number.
+
+    depth_k^2 = c'^2 w_k^2 / v with w = (x, y, 1) and v = x^2 + y^2 - r x y.  Rational when x
+    and y are; otherwise T = depth_k^2 is a root of Res_x(phi(x), Res_y(T v - c'^2 w_k^2, G))
+    (G: y - h(x), or the quadratic of y over Q(x)), and the root is picked by its ball.
+    """
+    pt, c2, r = pose.solution, s.c2, s.params[2]
+    d = pose.depths[k]
+    if isinstance(d, fmpq):
+        return _rational_number(d * d)
+    x, y = pt.x.rational, pt.y.rational if pt.x.rational is not None else None
+    if x is not None and y is not None:
+        return _rational_number(c2 * (x, y, 1)[k] ** 2 / (x * x + y * y - r * x * y))
+    ctx_ = _xyt()
+    X, Y, T = ctx_.gens()
+    lift = lambda poly: sum((c * X ** i for i, c in enumerate(poly.coeffs()) if c != 0), ctx_.from_dict({}))  # noqa: E731
+    F = T * (X * X + Y * Y - r * X * Y) - c2 * (X, Y, ctx_.from_dict({(0, 0, 0): 1}))[k] ** 2
+    if pt.y_of_x is not None:
+        G = Y - lift(pt.y_of_x)
+    else:
+        c2q, c1q, c0q = pt.quadratic                   # c2q y^2 + c1q y + c0q
+        G = lift(c2q) * Y * Y + lift(c1q) * Y + lift(c0q)
+    res = F.resultant(G, "y").resultant(lift(pt.phi), "x")
+    dense = [fmpq(0)] * (res.degrees()[2] + 1)
+    for (_, _, j), v in res.to_dict().items():
+        dense[j] = v
+    poly = fmpq_poly(dense)
+    if poly == 0:
+        raise ArithmeticError("could not eliminate a squared depth")
+
+    def enclosure(prec):
+        with precision(prec):
+            db = _ball_depths(s, pt, prec)[k]
+            return acb(db * db)
+    return select_root([f for f, _ in factor_over_q(poly)], enclosure)
+
+
+def _rational_number(v: fmpq) -> AlgebraicNumber:
+    return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC)
+
+
+def _compare_poses(s: Scene, u: Pose, v: Pose) -> int:
+    """Exact order of two poses by |OA|, then |OB|, then |OC| (distinct poses differ in some depth).
+
+    Disjoint balls decide at once; otherwise the squared depths are compared as exact
+    algebraic numbers (equal depths are proven equal, never assumed from overlapping balls).
+    """
+    for k in range(3):
+        a, b = u.depths[k], v.depths[k]
+        if isinstance(a, fmpq) and isinstance(b, fmpq):
+            c = (a > b) - (a < b)
+        else:
+            a, b = (arb(w) if isinstance(w, fmpq) else w for w in (a, b))
+            if a < b:
+                return -1
+            if a > b:
+                return 1
+            c = compare_real(_squared_depth(s, u, k), _squared_depth(s, v, k))
+        if c:
+            return c
+    return 0
+
+
+@dataclass
+class SceneResult:
+    """What :func:`solve_scene` returns: the engine's result plus poses and the fourth-point choice."""
+    scene: Scene
+    result: SolveResult
+    poses: list
+    selected: int | None = None
+    selection: dict = field(default_factory=dict)
+
+    @property
+    def infinite(self) -> bool:
+        return self.result.infinite
+
+    @property
+    def flags(self) -> list:
+        return self.scene.flags + self.result.warnings
+
+
+def solve_scene(s: Scene, digits: int = 30, verify: bool = False) -> SceneResult:
+    """Solve a scene: all physical poses, and the pose D confirms when a fourth point is given.
+
+    A curve of solutions (camera on the circumcircle cylinder with coplanar rays)
+    gives ``infinite`` True and no pose list.
+    """
+    if not isinstance(digits, int) or digits < 1:
+        raise ValueError(f"digits must be a positive integer, got {digits!r}")
+    result = solve_point(s.params, verify=verify)
+    if result.infinite:
+        return SceneResult(s, result, [], None, {"reason": "not isolated: " + "; ".join(result.curves)})
+    poses = poses_from(s, result, digits)
+    out = SceneResult(s, result, poses)
+    if s.has_fourth_point and poses:
+        out.selected, out.selection = select(s, poses, _pose_at)
+    return out
