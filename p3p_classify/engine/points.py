@@ -8,10 +8,10 @@ Q[x] of y^0, y^1, ... (``in_y`` form).
 """
 from __future__ import annotations
 
-from flint import acb, fmpq, fmpq_poly
+from flint import acb, fmpq_poly
 
 from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
-from p3p_classify.exact.bivariate import evaluate_in_y, in_y, inverse_mod
+from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
 __all__ = ["Point", "CertifiedPoint"]
 

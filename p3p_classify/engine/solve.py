@@ -14,7 +14,8 @@ from math import gcd
 
 from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.exact.algebraic import CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q, precision, roots_of, select_root
+from p3p_classify.exact.algebraic import (CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q,
+                                          precision, roots_of, select_root)
 from p3p_classify.engine.classify import QUARTIC, Classification, ConditionValues, classify_point
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TABLE, TriangularSet
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities

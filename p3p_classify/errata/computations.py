@@ -778,7 +778,7 @@ def _ti(rep):
     from p3p_classify.research.strata import SAMPLERS
     rng = random.Random(11)
     seen = set()
-    for name, sampler in SAMPLERS.items():
+    for sampler in SAMPLERS.values():
         for _ in range(6):
             seen.update(seed_cover(tuple(str(v) for v in sampler(rng)), "literal"))
     rep.show("seed sets that apply somewhere (literal T_i, 6 points on each sampler stratum)", sorted(seen, key=lambda s: int(s[2:])))

@@ -129,7 +129,8 @@ def double_point(rng: _random.Random, positive: bool = True):
         r, p = small_rational(rng, -2, 2, 7), small_rational(rng, -3, 3, 7)
         if x == 0 or y == 0 or x * x + y * y - r * x * y == 0:
             continue
-        f = lambda pp, qq: _jacobian_scaled(x, y, pp, qq, r)  # noqa: E731
+        def f(pp, qq, x=x, y=y, r=r):
+            return _jacobian_scaled(x, y, pp, qq, r)
         delta = f(0, 0)
         beta, gamma = f(1, 0) - delta, f(0, 1) - delta
         alpha = f(1, 1) - beta - gamma - delta

@@ -74,7 +74,7 @@ def test_poselib_valid_poses_are_ours():
 @pytest.mark.parametrize("flag", ["SOLVEPNP_P3P", "SOLVEPNP_AP3P"])
 def test_opencv_valid_poses_are_ours(flag):
     checked = 0
-    for X, x, ours, true in SCENES:
+    for X, x, ours, _true in SCENES:
         pix = (x / x[:, 2:]) @ K.T
         n, rvecs, tvecs = cv2.solveP3P(X.reshape(3, 1, 3), np.ascontiguousarray(pix[:, :2]).reshape(3, 1, 2), K, None,
                                        flags=getattr(cv2, flag))

@@ -1,9 +1,10 @@
 """Solution-count maps: every cell is an exact solve; curves are marked, not counted."""
-import subprocess
-import sys
+import os
 
 import pytest
 from flint import fmpq
+
+from tests.conftest import run_cli
 
 from p3p_classify import solve
 from p3p_classify.research.maps import count_map, grid
@@ -47,9 +48,8 @@ def test_bad_map_requests(kwargs, message):
 def test_map_command_writes_csv_and_png(tmp_path):
     pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
     csv, png = tmp_path / "m.csv", tmp_path / "m.png"
-    out = subprocess.run([sys.executable, "-m", "p3p_classify", "map", "--fixed", "p=1/2,q=1/2,r=1/2",
-                          "--x", "a", "1/10", "3", "6", "--y", "b", "1/10", "3", "5", "-o", str(csv), "--png", str(png)],
-                         capture_output=True, text=True, timeout=300, env={"MPLBACKEND": "Agg", **__import__("os").environ})
+    out = run_cli("map", "--fixed", "p=1/2,q=1/2,r=1/2", "--x", "a", "1/10", "3", "6", "--y", "b", "1/10", "3", "5",
+                  "-o", csv, "--png", png, timeout=300, env={"MPLBACKEND": "Agg", **os.environ})
     assert out.returncode == 0, out.stderr
     assert csv.read_text().count("\n") == 31 and png.stat().st_size > 1000
     assert "map: 30 cells" in out.stderr

@@ -1,13 +1,13 @@
 """Geometry front end: exact round trips, poses, fourth point, bad input, rationalisation."""
 import json
 import random
-import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 from flint import fmpq
+
+from tests.conftest import run_cli
 
 from p3p_classify.exact import linalg as la
 from p3p_classify.table.decomposition import CONDITIONS
@@ -181,8 +181,7 @@ def test_cayley_is_a_rotation():
 
 
 def _run(*args, stdin=None):
-    return subprocess.run([sys.executable, "-m", "p3p_classify", *args], input=stdin,
-                          capture_output=True, text=True, timeout=300)
+    return run_cli(*args, stdin=stdin, timeout=300)
 
 
 def test_generate_then_pose_batch_round_trip(tmp_path):

@@ -1,10 +1,10 @@
 """derive --check: the exact proofs run in the default suite, and they fail when the table drifts."""
 import dataclasses
 import re
-import subprocess
-import sys
 
 import pytest
+
+from tests.conftest import ROOT, run_cli
 
 from p3p_classify.derive import checks as d
 from p3p_classify.table.decomposition import POLYNOMIALS, TABLE
@@ -15,8 +15,7 @@ SUMMARY = re.compile(r"derive --check: (\d+)/(\d+) checks passed "
 
 
 def _cli(*args, timeout=600):
-    return subprocess.run([sys.executable, "-m", "p3p_classify", "derive", *args],
-                          capture_output=True, text=True, timeout=timeout)
+    return run_cli("derive", *args, timeout=timeout)
 
 
 def test_derive_check_command():
@@ -210,8 +209,7 @@ def test_unsampled_strata_match_the_oracle(name, sampler):
 # ---- the docs cite the checks that exist --------------------------------------------------------------
 
 def test_docs_cite_existing_checks_and_every_identity():
-    from pathlib import Path
-    root = Path(__file__).resolve().parent.parent
+    root = ROOT
     texts = {p: (root / p).read_text() for p in ("docs/decomposition.md", "docs/errata.md",
                                                   "notebooks/01_decomposition.ipynb")}
     for path, text in texts.items():

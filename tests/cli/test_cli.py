@@ -2,10 +2,11 @@ import json
 import subprocess
 import sys
 
+from tests.conftest import run_cli
+
 
 def run(*args, stdin=None):
-    return subprocess.run([sys.executable, "-m", "p3p_classify", *args], input=stdin,
-                          capture_output=True, text=True, timeout=600)
+    return run_cli(*args, stdin=stdin)
 
 
 def test_solve_negative_positional_json():
