@@ -12,13 +12,15 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_mpoly_ctx
+from math import lcm as _lcm
+
+from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p_classify.table.decomposition import FREE, PARAMETERS, POLYNOMIALS, UNKNOWNS
+from p3p_classify.table.text import flint_namespace
 
 __all__ = ["ParametricPolynomial", "compiled", "condition_value", "point", "XY", "full_polynomial", "es_polynomials"]
 
-_FULL = fmpz_mpoly_ctx.get(PARAMETERS + UNKNOWNS, "lex")
 _PARAMS = fmpq_mpoly_ctx.get(PARAMETERS, "lex")
 XY = fmpq_mpoly_ctx.get(UNKNOWNS, "lex")   # specialised bivariate polynomials live here
 
@@ -28,17 +30,9 @@ def point(p, q, r, a, b) -> tuple:
     return tuple(fmpq(v) for v in (p, q, r, a, b))
 
 
-@lru_cache(maxsize=None)
-def _namespace() -> dict:
-    ns = dict(zip(PARAMETERS + UNKNOWNS, _FULL.gens()))
-    for name, text in POLYNOMIALS.items():
-        ns[name] = eval(text, {"__builtins__": {}}, ns)  # noqa: S307 - table text is project data
-    return ns
-
-
 def full_polynomial(name: str):
     """The named polynomial as an fmpz_mpoly in (p, q, r, a, b, x, y)."""
-    return _namespace()[name]
+    return flint_namespace()[name]
 
 
 class ParametricPolynomial:
@@ -261,7 +255,6 @@ class IntegerEvaluator:
                                    int(v3.p) * (den // d3), int(v4.p) * (den // d4), den)
 
 
-from math import lcm as _lcm  # noqa: E402
 
 
 @lru_cache(maxsize=None)
