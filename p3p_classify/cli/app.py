@@ -10,6 +10,7 @@ from p3p_classify.io.jsonl import exact_value, record, run
 from p3p_classify.exact.rationals import InputError, to_rational
 from p3p_classify.io.report import result_to_dict
 from p3p_classify.cli import geometry as cli_geometry
+from p3p_classify.cli import groundtruth as cli_groundtruth
 from p3p_classify.cli import maps as cli_maps
 
 KEYS = ("p", "q", "r", "a", "b")
@@ -116,6 +117,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("-v", "--verbose", action="store_true", help="print every check, its time and its proof")
     d.set_defaults(func=_cmd_derive)
     cli_geometry.add_commands(sub)      # pose-batch, generate
+    cli_groundtruth.add_commands(sub)   # dataset, evaluate
     cli_maps.add_commands(sub)          # map
     return ap
 

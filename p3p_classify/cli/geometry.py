@@ -5,16 +5,66 @@ Thin clients of :func:`p3p_classify.geometry.pose.solve_scene` and
 """
 from __future__ import annotations
 
+import argparse
 import json
+import os
 import random
 import sys
 
 from p3p_classify.cli.args import positive_int
 from p3p_classify.io.jsonl import exact_value, record, run
 from p3p_classify.exact.rationals import InputError, to_rational
+from p3p_classify.geometry.generator import KINDS
 
 SCENE_KEYS = ("world", "bearings", "pixels", "K")
 NO_POSES = {"poses": [], "selected": None}
+#: the kinds one per line, quoted (kind names contain commas and spaces), for --help epilogs
+KIND_HELP = "kinds (quote them on the command line):\n" + "\n".join(f"  '{k}'" for k in KINDS)
+
+
+def kind_argument(text: str) -> str:
+    """argparse type for --kind: a generator kind, with the quoted list when it is not one."""
+    if text.strip() in KINDS:
+        return text.strip()
+    raise argparse.ArgumentTypeError(f"unknown kind {text.strip()!r}; choose from " + ", ".join(f"'{k}'" for k in KINDS))
+
+
+def write_text(path: str, chunks) -> int:
+    """Write text chunks to ``path`` (``-``: stdout); 0, or 1 with an ``error:`` line on a full disk.
+
+    A reader that closes the pipe early (``| head``) ends the command quietly: stdout is pointed at
+    /dev/null so that the interpreter's final flush cannot raise again.
+    """
+    dst = None
+    try:
+        dst = sys.stdout if path == "-" else open(path, "w", encoding="utf-8")
+        for chunk in chunks:
+            dst.write(chunk)
+        dst.flush()
+        if dst is not sys.stdout:
+            dst.close()
+        return 0
+    except BrokenPipeError:
+        _silence_stdout()
+        return 1
+    except OSError as e:
+        print(f"error: {e.strerror or e}: {path if path != '-' else 'stdout'}", file=sys.stderr)
+        if dst is sys.stdout:
+            _silence_stdout()
+        elif dst is not None:
+            try:
+                dst.close()
+            except OSError:
+                pass
+        return 1
+
+
+def _silence_stdout() -> None:
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
 
 
 def _decimal_bound(value) -> str:
@@ -22,7 +72,19 @@ def _decimal_bound(value) -> str:
     return str(Decimal(int(value.p)) / Decimal(int(value.q)))
 
 
-def _solve_scene(obj, digits: int) -> dict:
+def _binary(value):
+    """JSON number tokens (str subclasses) -> their float64 binary value, exactly; lists recursively."""
+    if isinstance(value, list):
+        return [_binary(v) for v in value]
+    if isinstance(value, str) and type(value) is not str:
+        try:
+            return to_rational(float(str(value)))
+        except (ValueError, OverflowError):
+            return value
+    return value
+
+
+def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, binary: bool = False) -> dict:
     from p3p_classify.geometry.scenes import scene
     from p3p_classify.geometry.pose import solve_scene
     if obj.get("world") is None:
@@ -32,11 +94,15 @@ def _solve_scene(obj, digits: int) -> dict:
         if not isinstance(v, list):
             shown = str(v) if isinstance(v, str) and type(v) is not str else json.dumps(v)   # a JSON number token
             raise InputError(f"{k}: expected a list of rows, got {shown}")
-    args = {k: exact_value(v, k, nested=True) for k, v in given.items()}
+    if binary:
+        given = {k: _binary(v) for k, v in given.items()}
+    args = {k: v if not isinstance(v, list) else _exact_rows(v, k) for k, v in given.items()}
+    echoed = {k: [[str(c) for c in row] for row in v] for k, v in args.items()} if echo else {}
     s = scene(args.pop("world"), args.pop("bearings", None), pixels=args.pop("pixels", None), K=args.pop("K", None))
     res = solve_scene(s, digits)
     return {
-        "poses": [pose.as_dict(digits) for pose in res.poses],
+        **echoed,
+        "poses": [_pose_dict(pose, digits, exact) for pose in res.poses],
         "selected": res.selected,
         "selection": res.selection,
         "components": res.result.components,
@@ -51,54 +117,76 @@ def _solve_scene(obj, digits: int) -> dict:
     }
 
 
-def pose_line(line: str, digits: int = 30) -> dict:
-    """One pose-batch line: a JSON scene in, its poses (or a specific error) out."""
-    return record(line, SCENE_KEYS, lambda obj: _solve_scene(obj, digits), tuple(NO_POSES), NO_POSES)
+def _exact_rows(value, key):
+    from flint import fmpq
+    return [[c if isinstance(c, fmpq) else exact_value(c, f"{key}[{i}][{j}]", nested=True) for j, c in enumerate(row)]
+            if isinstance(row, list) else exact_value(row, f"{key}[{i}]", nested=True) for i, row in enumerate(value)]
+
+
+def _pose_dict(pose, digits: int, exact: bool) -> dict:
+    """A pose as pose-batch prints it; with ``exact``, exact poses as "n/d" strings instead of decimals."""
+    out = pose.as_dict(digits)
+    if exact and pose.exact:
+        out.update({"R": [[str(v) for v in row] for row in pose.R], "t": [str(v) for v in pose.t],
+                    "depths": [str(v) for v in pose.depths[:3]]})
+    return out
+
+
+def pose_line(line: str, digits: int = 30, exact: bool = False, echo: bool = False, binary: bool = False) -> dict:
+    """One pose-batch line: a JSON scene in, its poses (or a specific error) out.
+
+    ``exact``: exact poses as "n/d"; ``echo``: the scene's world/bearings (pixels/K) echoed as "n/d";
+    ``binary``: JSON numbers read as the float64 they denote (a float64 dataset fed back as is).
+    """
+    return record(line, SCENE_KEYS, lambda obj: _solve_scene(obj, digits, exact, echo, binary), tuple(NO_POSES), NO_POSES)
 
 
 def cmd_pose_batch(ns) -> int:
-    return run(ns, pose_line, (ns.digits,), "pose-batch")
+    return run(ns, pose_line, (ns.digits, ns.exact, ns.echo_input, ns.numbers == "binary"), "pose-batch")
 
 
 def cmd_generate(ns) -> int:
     from p3p_classify.geometry.generator import GenerationFailed, generate
     rng = random.Random(ns.seed)
-    try:
-        dst = sys.stdout if ns.output == "-" else open(ns.output, "w", encoding="utf-8")
-    except OSError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
-    try:
-        for _ in range(ns.n):
-            rec = generate(ns.kind, rng, perturb=ns.perturb)
+
+    def lines():
+        for i in range(ns.n):
+            rec = {"id": i, **generate(ns.kind, rng, perturb=ns.perturb)}
             if ns.points == 3:
                 rec["world"], rec["bearings"] = rec["world"][:3], rec["bearings"][:3]
-            dst.write(json.dumps(rec) + "\n")
+            yield json.dumps(rec) + "\n"
+    try:
+        status = write_text(ns.output, lines())
     except (ValueError, GenerationFailed) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    finally:
-        if dst is not sys.stdout:
-            dst.close()
-    print(f"generate: {ns.n} {ns.kind} scenes", file=sys.stderr)
-    return 0
+    if status == 0:
+        print(f"generate: {ns.n} {ns.kind} scene{'s' if ns.n != 1 else ''}", file=sys.stderr)
+    return status
 
 
 def add_commands(sub) -> None:
-    from p3p_classify.geometry.generator import KINDS
+    """Register ``pose-batch`` and ``generate`` on the main parser's subcommands."""
     pb = sub.add_parser("pose-batch", help="solve a JSON-lines file of scenes (world + bearings or pixels + K)")
-    pb.add_argument("input")
-    pb.add_argument("-o", "--output", default="-")
+    pb.add_argument("input", help="JSON-lines file of scenes, or - for stdin")
+    pb.add_argument("-o", "--output", default="-", help="output file (default stdout)")
     pb.add_argument("--digits", type=positive_int, default=30, help="significant digits of every number (default 30)")
+    pb.add_argument("--exact", action="store_true", help="print exact poses as exact rationals \"n/d\" (others stay decimals)")
+    pb.add_argument("--echo-input", action="store_true", help="echo world and bearings (or pixels and K) as exact rationals")
+    pb.add_argument("--numbers", choices=("decimal", "binary"), default="decimal",
+                    help="read JSON numbers as their decimal text (default: 0.1 is 1/10) or as the float64 they denote")
     pb.add_argument("--workers", type=positive_int, default=1, help="processes to spread the lines over (order is kept)")
-    pb.add_argument("--progress", choices=("auto", "always", "never"), default="auto")
+    pb.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                    help="progress bar on stderr (auto: when stderr is a terminal)")
     pb.set_defaults(func=cmd_pose_batch)
-    g = sub.add_parser("generate", help="write exact rational scenes with ground truth")
-    g.add_argument("--kind", default="generic", choices=KINDS)
-    g.add_argument("-n", type=int, default=1, help="number of scenes")
-    g.add_argument("-o", "--output", default="-")
-    g.add_argument("--seed", type=int, default=None)
-    g.add_argument("--points", type=int, choices=(3, 4), default=4, help="include the fourth point D (default)")
+    g = sub.add_parser("generate", help="write exact rational scenes with ground truth",
+                       formatter_class=argparse.RawDescriptionHelpFormatter, epilog=KIND_HELP)
+    g.add_argument("--kind", default="generic", type=kind_argument, metavar="KIND",
+                   help="the kind of scene (default generic); see the list below")
+    g.add_argument("-n", type=positive_int, default=1, help="number of scenes (default 1)")
+    g.add_argument("-o", "--output", default="-", help="output file (default stdout)")
+    g.add_argument("--seed", type=int, default=None, help="random seed (default: a fresh one each run)")
+    g.add_argument("--points", type=int, choices=(3, 4), default=4, help="4 (default) includes the fourth point D; 3 drops it")
     g.add_argument("--perturb", type=to_rational, default=None,
                    help="move C along its ray by the factor 1 + EPS (near-degenerate family)")
     g.set_defaults(func=cmd_generate)

@@ -51,6 +51,7 @@ from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.geometry.scenes import (GeometryError, danger_cylinder_distance, near_unit, rational_sqrt, scene,
                                          unit_from_stereo)
 from p3p_classify.exact.rationals import to_rational
+from p3p_classify.errors import InternalError
 from p3p_classify.table.polynomials import condition_value, full_polynomial
 
 __all__ = ["generate", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
@@ -245,7 +246,7 @@ def _finish(kind, units, depths, rng, perturb=None, extra=None):
         if pose.exact and pose.R == R and la.sub(pose.t, t) == (0, 0, 0):
             truth = i
     if not res.infinite and truth is None:
-        raise AssertionError(f"generated {kind} scene does not recover its true pose")
+        raise InternalError(f"generated {kind} scene does not recover its true pose")
     truth_rec = {"R": [[str(c) for c in row] for row in R], "t": [str(c) for c in t],
                  "depths": [str(d) for d in depths[:3]],
                  "params": dict(zip("pqrab", (str(v) for v in sc.params))),
@@ -325,7 +326,7 @@ def _a0(rng, perturb):
     C = la.sub(PA, la.matvec(cayley(w), PA))               # O = 0 rotated about the line AB
     Z = rational_sqrt(la.norm2(C))
     if not Z:
-        raise AssertionError("a0 construction lost rationality")
+        raise InternalError("a0 construction lost rationality")
     return _finish("a0=0", [uA, uB, la.scale(1 / Z, C)], (X, Y, Z), rng, perturb)
 
 
@@ -385,7 +386,7 @@ def _cylinder(kind, rng, perturb, on_circle: bool):
     rel = [la.sub(P, O) for P in pts]
     depths = [rational_sqrt(la.norm2(v)) for v in rel]
     if any(d is None for d in depths):
-        raise AssertionError("cylinder construction lost rationality")
+        raise InternalError("cylinder construction lost rationality")
     units = [la.scale(1 / d, v) for d, v in zip(depths, rel)]
     return _finish(kind, units, depths, rng, perturb, {"cylinder": {"radius": str(rho), "height": str(O[2])}})
 

@@ -25,6 +25,7 @@ from functools import cmp_to_key
 
 from flint import acb, arb, fmpq, fmpq_poly
 
+from p3p_classify.errors import InternalError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
                         primitive, rational_digits, select_root)
@@ -256,7 +257,7 @@ def _squared_depth(s: Scene, pose: Pose, k: int) -> AlgebraicNumber:
         dense[j] = v
     poly = fmpq_poly(dense)
     if poly == 0:
-        raise ArithmeticError("could not eliminate a squared depth")
+        raise InternalError("could not eliminate a squared depth (the resultant vanished)")
 
     def enclosure(prec):
         with precision(prec):

@@ -1,0 +1,387 @@
+"""Exact P3P datasets for evaluating float solvers (``p3p-classify dataset``).
+
+Each record is one labelled scene (A, B, C, and a fourth point D) built by
+:func:`p3p_classify.geometry.generator.generate` and then solved again, exactly, as labelled:
+
+* ``id``, ``scene_id`` (shared by the relabellings of one scene), ``kind``, ``labelling``
+  (which generated point became A, B, C: ``[1, 2, 0]`` means A is the generated B, ...);
+* ``params`` (p, q, r, a, b as "n/d"), ``vanishing`` (the table's conditions that vanish
+  exactly at them), ``components``, ``curve`` (a curve of solutions: no finite pose list)
+  and ``curves``;
+* the float64 inputs exactly as a peer receives them: ``world`` and ``bearings`` (unit
+  bearings, each coordinate the exact rational rounded once to float64), ``image_points``
+  and the ``K`` that maps bearings to them (``pixel = K (u/w, v/w, 1)``, rounded once);
+* ``poses``: every exact physical pose (``R``, ``t``, ``depths`` as "n/d" when ``exact``,
+  otherwise decimals with ``digits`` correct significant digits; ``multiplicity``),
+  sorted as ``pose-batch`` sorts them, and ``true_index``, the true pose among them
+  (``null`` on a curve);
+* ``truth``: the true pose itself (``R``, ``t``, ``depths``, exact), also on a curve;
+* ``rounding``: the exact solutions of the float64 input itself (:func:`rounding_control`).
+
+Options: ``relabel`` (``none``, ``random``: one random labelling per scene, ``all``: the six
+labellings as six records), ``fov_deg`` (every bearing within half that angle of the optical
+axis), ``depth_range`` (the scene scaled so that |OA|, |OB|, |OC| lie in it), ``world_offset``
+(the world origin moved by a random vector of that size: the generator's world frame is already a
+random rotation and translation).
+
+>>> recs = dataset(["generic"], n=1, seed=0, rounding=False)
+>>> sorted(k for k in recs[0] if k in ("id", "scene_id", "kind", "true_index", "curve"))
+['curve', 'id', 'kind', 'scene_id', 'true_index']
+>>> len(recs[0]["world"]), recs[0]["poses"][recs[0]["true_index"]]["exact"]
+(3, True)
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import random
+
+from flint import arb, fmpq
+
+from p3p_classify.errors import InputError, InternalError
+from p3p_classify.exact import linalg as la
+from p3p_classify.exact.algebraic import precision
+from p3p_classify.exact.rationals import to_rational
+from p3p_classify.geometry.generator import KINDS, generate
+from p3p_classify.geometry.pose import _decimal, solve_scene
+from p3p_classify.geometry.scenes import scene
+from p3p_classify.table.decomposition import CONDITIONS
+from p3p_classify.table.polynomials import condition_value
+
+__all__ = ["dataset", "scene_records", "rounding_control", "pose_distance", "load_dataset", "write_dataset",
+           "MIX", "RELABEL", "ROUNDING_ANGLE_TOL"]
+
+#: the blend of ``--mix``: kind -> weight (each scene draws its kind with these odds)
+MIX = {"generic": 4, "danger-cylinder": 2, **{k: 1 for k in KINDS if k not in ("generic", "danger-cylinder")}}
+RELABEL = ("none", "random", "all")
+#: float bearings have irrational cosines; the rounding control solves them on rational unit bearings this close
+ROUNDING_ANGLE_TOL = fmpq(1, 10**40)
+FLOAT_ARRAYS = ("world", "bearings", "image_points", "K")
+
+
+def _q(text) -> fmpq:
+    return text if isinstance(text, fmpq) else to_rational(text)
+
+
+def _f(v) -> float:
+    """The float64 nearest an exact rational (Python's int division rounds correctly)."""
+    v = fmpq(v)
+    return int(v.p) / int(v.q)
+
+
+def _text(v, digits: int) -> str:
+    return str(v) if isinstance(v, fmpq) else _decimal(v, digits)
+
+
+def _pose_record(pose, digits: int) -> dict:
+    return {"R": [[_text(v, digits) for v in row] for row in pose.R], "t": [_text(v, digits) for v in pose.t],
+            "depths": [_text(v, digits) for v in pose.depths[:3]], "multiplicity": pose.multiplicity,
+            "exact": pose.exact}
+
+
+def pose_distance(R, t, R_true, t_true) -> tuple[float, float]:
+    """(rotation angle between R and R_true in radians, |t - t_true| / |t_true|).
+
+    The angle is 2 asin(|R - R_true|_F / sqrt 8), exact for two rotations and accurate at small
+    angles (arccos of the trace loses half the digits).  Entries may be fmpq, arb or floats;
+    exact ones are compared in ball arithmetic at 128 bits, so distances far below 1e-16 are right.
+    """
+    with precision(128):
+        # x * x, not x ** 2: python-flint's arb power is NaN on a ball that contains 0
+        sq = lambda x: x * x  # noqa: E731
+        dR = sum((sq(arb(_exactish(a)) - arb(_exactish(b))) for ra, rb in zip(R, R_true) for a, b in zip(ra, rb)), arb(0))
+        dt = sum((sq(arb(_exactish(a)) - arb(_exactish(b))) for a, b in zip(t, t_true)), arb(0))
+        nt = sum((sq(arb(_exactish(b))) for b in t_true), arb(0))
+        chord = float((dR.sqrt() / arb(8).sqrt()).mid()) if dR.mid() > 0 else 0.0    # accurate to 2^-128
+        rel = (dt / nt).sqrt() if nt.mid() > 0 else dt.sqrt()
+    return 2 * math.asin(min(1.0, chord)), float(rel.mid())
+
+
+def _exactish(v):
+    if isinstance(v, (fmpq, arb)):
+        return v
+    if isinstance(v, str):
+        return _q(v)
+    return fmpq(*float(v).as_integer_ratio())
+
+
+def rounding_control(world_f, bearings_f, R_true, t_true, digits: int = 20) -> dict:
+    """The exact solutions of the float64 input itself, and how far the truth is from the nearest.
+
+    The float64 coordinates are read as their exact binary values.  Their bearings are no longer
+    exactly unit and their cosines are irrational, so the engine (which works over Q) solves them on
+    rational unit bearings within ``ROUNDING_ANGLE_TOL`` (1e-40 rad, certified) of the float ones;
+    ``max_angle_rad`` is that bound.  ``distance`` is max(rotation angle, relative translation) from
+    the truth to the nearest exact pose (``null`` when there is none, or on a curve of solutions).
+    """
+    sc = scene([[to_rational(c) for c in P] for P in world_f], [[to_rational(c) for c in u] for u in bearings_f],
+               angle_tol=ROUNDING_ANGLE_TOL)
+    res = solve_scene(sc, digits)
+    out = {"curve": res.infinite, "poses": [], "nearest": None, "distance": None,
+           "max_angle_rad": None if sc.rationalised is None else float(sc.rationalised["max_angle_rad"]),
+           "strata_lost": [] if sc.rationalised is None else sc.rationalised["strata_lost"]}
+    for i, pose in enumerate(res.poses):
+        rot, tr = pose_distance(pose.R, pose.t, R_true, t_true)
+        d = max(rot, tr)
+        out["poses"].append({"R": [[_text(v, digits) for v in row] for row in pose.R],
+                             "t": [_text(v, digits) for v in pose.t], "multiplicity": pose.multiplicity,
+                             "distance": d})
+        if out["distance"] is None or d < out["distance"]:
+            out["nearest"], out["distance"] = i, d
+    return out
+
+
+def _camera_frame(rec) -> tuple:
+    """The exact world points, unit bearings and true (R, t) of a generator record."""
+    world = [tuple(_q(c) for c in P) for P in rec["world"]]
+    bearings = [tuple(_q(c) for c in u) for u in rec["bearings"]]
+    R = tuple(tuple(_q(c) for c in row) for row in rec["truth"]["R"])
+    t = tuple(_q(c) for c in rec["truth"]["t"])
+    return world, bearings, R, t
+
+
+def _accept(world, bearings, R, t, rng, fov_deg, depth_range, world_offset):
+    """Apply the field-of-view filter, the depth-range scaling and the world offset; None if rejected."""
+    if fov_deg is not None:
+        # a sampling filter, not a decision of the solver: the float cosine is enough here
+        cos_half = math.cos(math.radians(fov_deg) / 2)
+        if any(_f(u[2]) < cos_half for u in bearings):
+            return None
+    if depth_range is not None:
+        lo, hi = depth_range
+        depths = [la.norm2(la.add(la.matvec(R, P), t)) for P in world[:3]]     # squared, exact
+        dmin, dmax = min(depths), max(depths)
+        # scale s with s^2 dmin >= lo^2 and s^2 dmax <= hi^2: a rational s between the square-root bounds
+        s_lo, s_hi = lo / math.sqrt(_f(dmin)), hi / math.sqrt(_f(dmax))
+        if s_lo > s_hi:
+            return None
+        s = fmpq(round(rng.uniform(s_lo, s_hi) * 10**6), 10**6)
+        lo2, hi2 = to_rational(float(lo)) ** 2, to_rational(float(hi)) ** 2
+        if not (s * s * dmin >= lo2 and s * s * dmax <= hi2):      # the float bounds above were close: check exactly
+            return None
+        world, t = [la.scale(s, P) for P in world], la.scale(s, t)
+    if world_offset:
+        c = tuple(fmpq(rng.randint(-1000, 1000), 1000) * _q(world_offset) for _ in range(3))
+        world = [la.add(P, c) for P in world]
+        t = la.sub(t, la.matvec(R, c))                       # x_cam = R (X - c) + t  for the moved world
+    return world, bearings, R, t
+
+
+def _labelled(world, bearings, perm) -> tuple:
+    order = list(perm) + list(range(3, len(world)))
+    return [world[i] for i in order], [bearings[i] for i in order]
+
+
+def _one_record(world, bearings, R, t, focal, digits, rounding) -> dict:
+    """Solve one labelled exact scene and write every field of its record (see the module docstring)."""
+    sc = scene(world, bearings)
+    res = solve_scene(sc, digits)
+    truth = None
+    if not res.infinite:
+        for i, pose in enumerate(res.poses):
+            if pose.exact and pose.R == R and pose.t == t:
+                truth = i
+        if truth is None:
+            raise InternalError("the exact solve of a generated scene lost its true pose")
+    f, cx, cy = focal
+    K = ((f, 0, cx), (0, f, cy), (0, 0, 1))
+    depths = [la.dot(la.add(la.matvec(R, P), t), u) for P, u in zip(world[:3], bearings[:3])]
+    world_f = [[_f(c) for c in P] for P in world[:3]]
+    bearings_f = [[_f(c) for c in u] for u in bearings[:3]]
+    rec = {
+        "params": dict(zip("pqrab", (str(v) for v in sc.params))),
+        "vanishing": [n for n in CONDITIONS if condition_value(n, sc.params) == 0],
+        "components": res.result.components,
+        "curve": res.infinite,
+        "curves": res.result.curves,
+        "world": world_f,
+        "bearings": bearings_f,
+        "image_points": [[_f(f * u[0] / u[2] + cx), _f(f * u[1] / u[2] + cy)] for u in bearings[:3]],
+        "K": [[_f(c) for c in row] for row in K],
+        "fourth_point": {"world": [_f(c) for c in world[3]], "bearing": [_f(c) for c in bearings[3]]},
+        "poses": [_pose_record(p, digits) for p in res.poses],
+        "true_index": truth,
+        "truth": {"R": [[str(c) for c in row] for row in R], "t": [str(c) for c in t],
+                  "depths": [str(d) for d in depths]},
+        "flags": res.flags,
+    }
+    rec["rounding"] = rounding_control(world_f, bearings_f, R, t) if rounding else None
+    return rec
+
+
+def scene_records(kind: str, rng: random.Random, *, relabel: str = "none", fov_deg=None, depth_range=None,
+                  world_offset=None, focal=(1, 0, 0), digits: int = 32, rounding: bool = True,
+                  attempts: int = 200) -> list[dict]:
+    """The records of one generated scene of ``kind``: one, or six with ``relabel="all"`` (no ids yet)."""
+    if relabel not in RELABEL:
+        raise InputError(f"relabel must be one of {', '.join(RELABEL)}, got {relabel!r}")
+    focal = tuple(_q(v) for v in focal)
+    for _ in range(attempts):
+        base = _accept(*_camera_frame(generate(kind, rng)), rng, fov_deg, depth_range, world_offset)
+        if base is not None:
+            break
+    else:
+        raise InputError(f"no {kind} scene within the field of view / depth range in {attempts} attempts: "
+                         "widen --fov or --depth-range")
+    world, bearings, R, t = base
+    perms = {"none": [(0, 1, 2)], "random": [tuple(rng.sample(range(3), 3))],
+             "all": list(itertools.permutations(range(3)))}[relabel]
+    out = []
+    for perm in perms:
+        w, b = _labelled(world, bearings, perm)
+        rec = {"kind": kind, "labelling": list(perm)}
+        rec.update(_one_record(w, b, R, t, focal, digits, rounding))
+        out.append(rec)
+    return out
+
+
+def _scene_task(args):
+    kind, seed, index, options = args
+    # one generator per scene, seeded from (seed, kind, index): the same records for any --workers
+    rng = random.Random(f"{seed}:{kind}:{index}")
+    if kind == "mix":
+        names = list(MIX)
+        kind = rng.choices(names, weights=[MIX[k] for k in names])[0]
+    return scene_records(kind, rng, **options)
+
+
+def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=None, **options) -> list[dict]:
+    """``n`` scenes of each kind in ``kinds`` (a kind, or ``"mix"`` for the :data:`MIX` blend) as records.
+
+    ``options`` go to :func:`scene_records` (relabel, fov_deg, depth_range, world_offset, focal,
+    digits, rounding).  ``id`` counts records, ``scene_id`` counts scenes; both are in order of the
+    kinds and then of the scenes, whatever ``workers`` is.
+    """
+    kinds = [kinds] if isinstance(kinds, str) else list(kinds)
+    for k in kinds:
+        if k != "mix" and k not in KINDS:
+            raise InputError(f"unknown kind {k!r}; the kinds are: " + "; ".join(f"'{x}'" for x in KINDS) + "; or 'mix'")
+    if not isinstance(n, int) or n < 1:
+        raise InputError(f"n must be a positive integer, got {n!r}")
+    tasks = [(k, seed, i, options) for k in kinds for i in range(n)]
+    if workers > 1:
+        from concurrent.futures import ProcessPoolExecutor
+        with ProcessPoolExecutor(workers) as pool:
+            groups = pool.map(_scene_task, tasks, chunksize=max(1, len(tasks) // (8 * workers)))
+            groups = _with_progress(groups, len(tasks), progress)
+    else:
+        groups = _with_progress(map(_scene_task, tasks), len(tasks), progress)
+    out = []
+    for scene_id, group in enumerate(groups):
+        for rec in group:
+            out.append({"id": len(out), "scene_id": scene_id, **rec})
+    return out
+
+
+def _with_progress(groups, total, progress):
+    done = []
+    for i, g in enumerate(groups):
+        done.append(g)
+        if progress:
+            progress(i + 1, total)
+    return done
+
+
+# ---- files: JSON lines, .npz, Parquet ---------------------------------------------------------------
+
+def _format(path: str, fmt: str | None) -> str:
+    if fmt:
+        return fmt
+    if path.endswith(".npz"):
+        return "npz"
+    if path.endswith(".parquet"):
+        return "parquet"
+    return "jsonl"
+
+
+def write_dataset(records: list[dict], path_or_file, fmt: str | None = None) -> None:
+    """Write records as JSON lines (default), ``.npz`` or ``.parquet`` (the ``parquet`` extra: pyarrow).
+
+    JSON lines: one record a line.  npz: ``world``, ``bearings``, ``image_points`` and ``K`` as
+    float64 arrays (records x points x coordinates), ``id``, ``scene_id``, ``true_index`` (-1 on a
+    curve) as integers, ``curve`` as booleans, and every other field as one JSON text a record.
+    Parquet: one row a record with the same fields, nested as in the JSON lines.
+    """
+    fmt = _format(path_or_file if isinstance(path_or_file, str) else "", fmt)
+    if fmt == "jsonl":
+        if isinstance(path_or_file, str):
+            with open(path_or_file, "w", encoding="utf-8") as dst:
+                for rec in records:
+                    dst.write(json.dumps(rec) + "\n")
+        else:
+            for rec in records:
+                path_or_file.write(json.dumps(rec) + "\n")
+        return
+    if not isinstance(path_or_file, str):
+        raise InputError(f"{fmt} needs a file name (-o FILE), not a stream")
+    if fmt == "npz":
+        import numpy as np
+        arrays = {}
+        for key in records[0]:
+            values = [rec[key] for rec in records]
+            if key in FLOAT_ARRAYS:
+                arrays[key] = np.array(values, dtype=np.float64)
+            elif key == "true_index":
+                arrays[key] = np.array([-1 if v is None else v for v in values], dtype=np.int64)
+            elif key in ("id", "scene_id"):
+                arrays[key] = np.array(values, dtype=np.int64)
+            elif key == "curve":
+                arrays[key] = np.array(values, dtype=bool)
+            else:
+                arrays[key] = np.array([json.dumps(v) for v in values])
+        np.savez_compressed(path_or_file, **arrays)
+    elif fmt == "parquet":
+        pa, pq = _pyarrow()
+        pq.write_table(pa.Table.from_pylist(records), path_or_file)
+    else:
+        raise InputError(f"unknown dataset format {fmt!r}: jsonl, npz or parquet")
+
+
+def _pyarrow():
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise InputError("Parquet needs pyarrow: pip install 'p3p_classify[parquet]'") from None
+    return pa, pq
+
+
+def load_dataset(path: str) -> list[dict]:
+    """Read a dataset written by :func:`write_dataset` (any of the three formats) as a list of records."""
+    fmt = _format(path, None)
+    if fmt == "npz":
+        import numpy as np
+        with np.load(path) as data:
+            keys = list(data.files)
+            cols = {k: data[k] for k in keys}
+        n = len(cols["id"])
+        out = []
+        for i in range(n):
+            rec = {}
+            for k in keys:
+                v = cols[k][i]
+                if k in FLOAT_ARRAYS:
+                    rec[k] = v.tolist()
+                elif k == "true_index":
+                    rec[k] = None if int(v) < 0 else int(v)
+                elif k in ("id", "scene_id"):
+                    rec[k] = int(v)
+                elif k == "curve":
+                    rec[k] = bool(v)
+                else:
+                    rec[k] = json.loads(str(v))
+            out.append(rec)
+        return out
+    if fmt == "parquet":
+        _, pq = _pyarrow()
+        return pq.read_table(path).to_pylist()
+    out = []
+    with open(path, encoding="utf-8") as src:
+        for number, line in enumerate(src, 1):
+            if line.strip():
+                try:
+                    out.append(json.loads(line))
+                except json.JSONDecodeError as e:
+                    raise InputError(f"{path}:{number}: not JSON: {e.msg}") from None
+    return out

@@ -1,0 +1,115 @@
+"""An evaluation for people: the terminal table, Markdown, and plots (``--plots DIR``, matplotlib).
+
+Columns: found at each tolerance (percent of the scored scenes), ``input`` (percent of the scenes
+missed at the middle tolerance because the float64 input itself has no exact solution that close:
+the rounding control), recovered (percent of exact poses matched), spurious poses per scene split as
+nan / invalid / unmatched, duplicates per scene, the median rotation error of the pose nearest the
+truth, and the median time of one call.  Curve scenes are listed apart: they are not scored.
+"""
+from __future__ import annotations
+
+__all__ = ["text_table", "markdown", "plots", "table_rows"]
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{100 * v:.1f}"
+
+
+def _num(v, fmt="{:.2f}") -> str:
+    return "-" if v is None else fmt.format(v)
+
+
+def table_rows(report) -> tuple[list, list]:
+    """(header, rows of strings) shared by the terminal table and Markdown."""
+    mid = report.match_tol
+    header = ["solver", "kind", "n"] + [f"found {t}" for t in report.tolerances] + [
+        f"input@{mid}", "recovered", "nan", "invalid", "unmatched", "dup", "rot err med", "time us"]
+    rows = []
+    for r in report.rows:
+        explained = None if r["explained"] is None else r["explained"].get(mid)
+        rot = r["rotation_error"]["median"] if r["rotation_error"] else None
+        rows.append([r["solver"], r["kind"], str(r["n"])] + [_pct(r["found"][t]) for t in report.tolerances] + [
+            _pct(explained), _pct(r["recovered"]), _num(r["nan"]), _num(r["invalid"]), _num(r["unmatched"]),
+            _num(r["duplicates"]), _num(rot, "{:.1e}"), _num(r["time_us"]["median"] if r["time_us"] else None, "{:.1f}")])
+    return header, rows
+
+
+def _curve_lines(report) -> list[str]:
+    out = []
+    for r in report.rows:
+        if r["curve_n"]:
+            out.append(f"{r['solver']} on {r['kind']}: {r['curve_n']} curve scene(s), not scored; "
+                       f"a valid pose in {_pct(r['curve_valid'])}% of them")
+    return out
+
+
+def text_table(report) -> str:
+    """Aligned columns for a terminal, then the curve scenes and a legend."""
+    header, rows = table_rows(report)
+    widths = [max(len(x) for x in col) for col in zip(header, *rows)]
+    fmt = lambda cells: "  ".join(c.rjust(w) if i >= 2 else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))  # noqa: E731
+    lines = [fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows]
+    lines += _curve_lines(report)
+    lines.append(f"found/input/recovered in percent of the n scored scenes; nan/invalid/unmatched/dup per scene "
+                 f"(matched at {report.match_tol}); input = misses at {report.match_tol} explained by the float64 input")
+    return "\n".join(lines)
+
+
+def markdown(report) -> str:
+    """The same table in Markdown, with the curve scenes below it."""
+    header, rows = table_rows(report)
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" if i < 2 else "---:" for i in range(len(header))) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    curves = _curve_lines(report)
+    if curves:
+        lines += [""] + [f"- {c}" for c in curves]
+    return "\n".join(lines) + "\n"
+
+
+def plots(report, scores_dir: str) -> list[str]:
+    """Found-rate bars per kind (one group per solver) and rotation-error quantiles per kind; PNG paths."""
+    import os
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    os.makedirs(scores_dir, exist_ok=True)
+    solvers = list(dict.fromkeys(r["solver"] for r in report.rows))
+    kinds = list(dict.fromkeys(r["kind"] for r in report.rows))
+    by = {(r["solver"], r["kind"]): r for r in report.rows}
+    paths = []
+    for tol in report.tolerances:
+        fig, ax = plt.subplots(figsize=(max(6, len(kinds) * 0.9), 4))
+        width = 0.8 / max(len(solvers), 1)
+        for s_i, solver in enumerate(solvers):
+            vals = [100 * (by[(solver, k)]["found"][tol] or 0) if (solver, k) in by else 0 for k in kinds]
+            ax.bar([i + s_i * width for i in range(len(kinds))], vals, width, label=solver)
+        ax.set_xticks([i + 0.4 - width / 2 for i in range(len(kinds))], kinds, rotation=45, ha="right")
+        ax.set_ylabel(f"true pose found within {tol} (%)")
+        ax.set_ylim(0, 105)
+        ax.legend()
+        fig.tight_layout()
+        path = os.path.join(scores_dir, f"found_{tol}.png")
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
+    fig, ax = plt.subplots(figsize=(max(6, len(kinds) * 0.9), 4))
+    for solver in solvers:
+        for name, marker in (("median", "o"), ("p90", "^"), ("max", "x")):
+            xs, ys = [], []
+            for i, k in enumerate(kinds):
+                q = by.get((solver, k), {}).get("rotation_error")
+                if q and q[name] > 0:
+                    xs.append(i)
+                    ys.append(q[name])
+            ax.scatter(xs, ys, marker=marker, label=f"{solver} {name}")
+    ax.set_yscale("log")
+    ax.set_xticks(range(len(kinds)), kinds, rotation=45, ha="right")
+    ax.set_ylabel("rotation error of the pose nearest the truth (rad)")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    path = os.path.join(scores_dir, "rotation_error.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    paths.append(path)
+    return paths
