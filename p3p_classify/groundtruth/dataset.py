@@ -11,6 +11,7 @@ Each record is one labelled scene (A, B, C, and a fourth point D) built by
 * the float64 inputs exactly as a peer receives them: ``world`` and ``bearings`` (unit
   bearings, each coordinate the exact rational rounded once to float64), ``image_points``
   and the ``K`` that maps bearings to them (``pixel = K (u/w, v/w, 1)``, rounded once);
+* ``exact_input``: the exact rational world points and unit bearings (A, B, C, D) as "n/d";
 * ``poses``: every exact physical pose (``R``, ``t``, ``depths`` as "n/d" when ``exact``,
   otherwise decimals with ``digits`` correct significant digits; ``multiplicity``),
   sorted as ``pose-batch`` sorts them, and ``true_index``, the true pose among them
@@ -200,6 +201,7 @@ def _one_record(world, bearings, R, t, focal, digits, rounding) -> dict:
         "image_points": [[_f(f * u[0] / u[2] + cx), _f(f * u[1] / u[2] + cy)] for u in bearings[:3]],
         "K": [[_f(c) for c in row] for row in K],
         "fourth_point": {"world": [_f(c) for c in world[3]], "bearing": [_f(c) for c in bearings[3]]},
+        "exact_input": {"world": [[str(c) for c in P] for P in world], "bearings": [[str(c) for c in u] for u in bearings]},
         "poses": [_pose_record(p, digits) for p in res.poses],
         "true_index": truth,
         "truth": {"R": [[str(c) for c in row] for row in R], "t": [str(c) for c in t],

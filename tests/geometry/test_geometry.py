@@ -211,7 +211,7 @@ def test_generate_then_pose_batch_round_trip(tmp_path):
 
 def test_generate_unknown_kind_fails_cleanly():
     out = _run("generate", "--kind", "nonsense")
-    assert out.returncode != 0 and "invalid choice" in out.stderr
+    assert out.returncode != 0 and "unknown kind" in out.stderr and "'coplanar rays,K=0'" in out.stderr
 
 
 def test_exact_vanishing_needs_no_factorisation():

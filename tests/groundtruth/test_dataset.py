@@ -1,0 +1,117 @@
+"""Dataset records: exact poses, float64 inputs as a peer receives them, relabelling, options, formats."""
+import json
+
+import numpy as np
+import pytest
+from flint import fmpq
+
+from p3p_classify.errors import InputError
+from p3p_classify.exact.rationals import to_rational
+from p3p_classify.groundtruth.dataset import dataset, load_dataset, pose_distance, write_dataset
+from p3p_classify.table.polynomials import condition_value
+
+KEYS = {"id", "scene_id", "kind", "world", "bearings", "image_points", "K", "poses", "true_index", "curve",
+        "vanishing", "components", "truth", "rounding", "params", "labelling"}
+
+
+def _q(text):
+    return to_rational(text)
+
+
+def test_records_have_the_documented_keys(small):
+    for rec in small:
+        assert KEYS <= set(rec)
+        assert len(rec["world"]) == len(rec["bearings"]) == 3 and all(len(p) == 3 for p in rec["world"])
+    assert [r["id"] for r in small[:6]] == list(range(6))
+
+
+def test_true_pose_is_the_exact_truth(small):
+    for rec in small:
+        if rec["curve"]:
+            assert rec["true_index"] is None and rec["poses"] == []
+            continue
+        pose = rec["poses"][rec["true_index"]]
+        assert pose["exact"] and pose["R"] == rec["truth"]["R"] and pose["t"] == rec["truth"]["t"]
+        assert pose["depths"] == rec["truth"]["depths"]
+    danger = [r for r in small if r["kind"] == "danger-cylinder"]
+    assert all(r["poses"][r["true_index"]]["multiplicity"] == 2 for r in danger)
+
+
+def test_float_inputs_are_the_exact_values_rounded_once(small):
+    for rec in small:
+        ex = rec["exact_input"]
+        for key in ("world", "bearings"):
+            assert rec[key] == [[int(_q(c).p) / int(_q(c).q) for c in row] for row in ex[key][:3]]
+        for pix, u in zip(rec["image_points"], ex["bearings"]):
+            u = [_q(c) for c in u]
+            assert pix == [int((u[0] / u[2]).p) / int((u[0] / u[2]).q), int((u[1] / u[2]).p) / int((u[1] / u[2]).q)]
+        # the true pose maps the exact world points onto their exact bearings
+        R = [[_q(c) for c in row] for row in rec["truth"]["R"]]
+        t = [_q(c) for c in rec["truth"]["t"]]
+        for X, u, d in zip(ex["world"], ex["bearings"], rec["truth"]["depths"]):
+            cam = [sum(R[i][j] * _q(X[j]) for j in range(3)) + t[i] for i in range(3)]
+            assert cam == [_q(d) * _q(c) for c in u]
+    assert small[0]["K"] == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+
+
+def test_rounding_control(small):
+    generic = [r for r in small if r["kind"] == "generic"]
+    assert all(r["rounding"]["distance"] < 1e-12 for r in generic)
+    assert all(r["rounding"]["max_angle_rad"] <= 1e-40 for r in generic)
+    danger = [r for r in small if r["kind"] == "danger-cylinder"]
+    # the double root splits or turns complex: the float input's nearest solution is far from the truth
+    assert min(r["rounding"]["distance"] for r in danger) > 1e-12
+
+
+def test_pose_distance_is_exact_at_tiny_distances():
+    I = [[fmpq(1), 0, 0], [0, fmpq(1), 0], [0, 0, fmpq(1)]]
+    t = [fmpq(0), fmpq(0), fmpq(5)]
+    t2 = [fmpq(0), fmpq(0), fmpq(5) + fmpq(1, 10**20)]
+    assert pose_distance(I, t2, I, t) == (0.0, pytest.approx(2e-21, rel=1e-12))
+
+
+def test_relabel_all_gives_six_labellings_of_one_scene():
+    recs = dataset(["r=0,a+b=1"], n=1, seed=5, relabel="all", rounding=False)
+    assert len(recs) == 6 and {r["scene_id"] for r in recs} == {0} and [r["id"] for r in recs] == list(range(6))
+    assert {tuple(r["labelling"]) for r in recs} == {(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)}
+    assert len({json.dumps(r["truth"]["R"]) for r in recs}) == 1          # the pose does not depend on labels
+    # r = 0 (A.B orthogonal) moves with the labels: p = 0 or q = 0 in other labellings
+    where = {tuple(r["labelling"]): {"p", "q", "r"} & set(r["vanishing"]) for r in recs}
+    assert where[(0, 1, 2)] == {"r"} and where[(1, 2, 0)] == {"q"} and where[(2, 0, 1)] == {"p"}
+    for r in recs:
+        params = tuple(_q(r["params"][k]) for k in "pqrab")
+        assert all(condition_value(n, params) == 0 for n in r["vanishing"])
+
+
+def test_options_fov_depth_range_offset():
+    recs = dataset(["generic"], n=4, seed=2, fov_deg=60, depth_range=(20, 30), world_offset=1000, rounding=False)
+    for r in recs:
+        assert all(_q(d) >= 20 and _q(d) <= 30 for d in r["truth"]["depths"])
+        assert all(b[2] >= np.cos(np.radians(30)) for b in r["bearings"])
+        assert max(abs(c) for p in r["world"] for c in p) > 10          # the origin moved far away
+
+
+def test_workers_give_the_same_records():
+    assert dataset(["generic", "K=0"], n=2, seed=4, rounding=False, workers=2) == \
+        dataset(["generic", "K=0"], n=2, seed=4, rounding=False)
+
+
+def test_bad_arguments():
+    with pytest.raises(InputError, match="unknown kind"):
+        dataset(["nope"], n=1)
+    with pytest.raises(InputError, match="positive"):
+        dataset(["generic"], n=0)
+    with pytest.raises(InputError, match="relabel"):
+        dataset(["generic"], n=1, relabel="some")
+
+
+@pytest.mark.parametrize("suffix", [".jsonl", ".npz", ".parquet"])
+def test_file_formats_round_trip(small, tmp_path, suffix):
+    if suffix == ".parquet":
+        pytest.importorskip("pyarrow")
+    path = str(tmp_path / ("d" + suffix))
+    write_dataset(small, path)
+    back = load_dataset(path)
+    assert len(back) == len(small)
+    for a, b in zip(small, back):
+        assert json.loads(json.dumps(a)) == json.loads(json.dumps(b))
