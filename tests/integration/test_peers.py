@@ -120,3 +120,16 @@ def test_pixels_with_K_as_floats_match_opencv():
                 checked += 1
                 assert _matches(R, tvec.ravel(), ours)
     assert checked >= 7
+
+
+def test_builtin_peers_through_evaluate():
+    """The three built-in peers run through `evaluate`: every generic true pose found, AP3P blind on coplanar rays."""
+    from p3p_classify.groundtruth import dataset, evaluate
+    data = dataset(["generic", "coplanar rays"], n=8, seed=11, rounding=False)
+    rows = {(r["solver"], r["kind"]): r for r in evaluate(data, ["opencv-p3p", "opencv-ap3p", "poselib"]).rows}
+    for solver in ("opencv-p3p", "opencv-ap3p", "poselib"):
+        assert rows[(solver, "generic")]["found"]["1e-06"] == 1.0
+        assert rows[(solver, "generic")]["nan"] == 0
+    # measured: AP3P returns no pose near the truth on coplanar rays (0 of 250 scenes)
+    assert rows[("opencv-ap3p", "coplanar rays")]["found"]["1e-04"] == 0.0
+    assert rows[("poselib", "coplanar rays")]["found"]["1e-06"] == 1.0
