@@ -57,6 +57,7 @@ def _show_progress(mode: str) -> bool:
 
 def cmd_dataset(ns) -> int:
     from p3p_classify.cli.geometry import write_text
+    from p3p_classify.geometry.generator import GenerationFailed
     from p3p_classify.groundtruth.dataset import dataset, write_dataset
     if ns.mix and ns.kind:
         print("error: give --kind or --mix, not both", file=sys.stderr)
@@ -67,6 +68,9 @@ def cmd_dataset(ns) -> int:
                        depth_range=ns.depth_range, world_offset=ns.world_offset,
                        focal=(ns.focal, 0, 0), rounding=not ns.no_rounding,
                        progress=_progress(_show_progress(ns.progress), "dataset"))
+    except GenerationFailed as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except P3PError as e:
         print(f"error: {e}", file=sys.stderr)
         return exit_code(e)

@@ -351,12 +351,14 @@ def danger_cylinder_distance(A, B, C, O, prec: int = 128) -> arb:
         return arb(axis2).sqrt() - arb(rho2).sqrt()
 
 
-def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_TOL) -> Scene:
+def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_TOL, compare_strata: bool = True) -> Scene:
     """Validate a scene and compute its P3P parameters exactly (see the module docstring).
 
     ``world``: 3 or 4 points (rows), ``bearings``: as many 3-vectors (any positive
     length), or ``pixels`` (n x 2) with a camera matrix ``K`` (3 x 3).  Raises
-    :class:`GeometryError` with a specific message on bad input.
+    :class:`GeometryError` with a specific message on bad input.  ``compare_strata=False``
+    skips the exact strata of rationalised input (``strata_lost`` is then None): a bulk
+    caller that does not read them saves the exact evaluation of every condition.
     """
     tol = to_rational(angle_tol, "angle_tol")
     if not 0 < tol < 1:
@@ -407,7 +409,11 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
     A, B, C = W[:3]
     c2 = la.norm2(la.sub(B, A))
     params = (p, q, r, la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2)
-    if rationalised is not None:
+    if rationalised is not None and not compare_strata:
+        for key in ("_products", "_norms"):
+            rationalised.pop(key)
+        rationalised["strata_lost"] = None
+    elif rationalised is not None:
         _compare_strata(rationalised, params, W)
         if rationalised["strata_lost"]:
             flags.append("DEGENERACY LOST BY RATIONALISATION: the input's exact parameters satisfy "

@@ -115,13 +115,14 @@ def rounding_control(world_f, bearings_f, R_true, t_true, digits: int = 20) -> d
     rational unit bearings within ``ROUNDING_ANGLE_TOL`` (1e-40 rad, certified) of the float ones;
     ``max_angle_rad`` is that bound.  ``distance`` is max(rotation angle, relative translation) from
     the truth to the nearest exact pose (``null`` when there is none, or on a curve of solutions).
+    The float input's own exact strata are not computed (a fifth of the dataset's time, and unused).
     """
     sc = scene([[to_rational(c) for c in P] for P in world_f], [[to_rational(c) for c in u] for u in bearings_f],
-               angle_tol=ROUNDING_ANGLE_TOL)
+               angle_tol=ROUNDING_ANGLE_TOL, compare_strata=False)
     res = solve_scene(sc, digits)
     out = {"curve": res.infinite, "poses": [], "nearest": None, "distance": None,
            "max_angle_rad": None if sc.rationalised is None else float(sc.rationalised["max_angle_rad"]),
-           "strata_lost": [] if sc.rationalised is None else sc.rationalised["strata_lost"]}
+           }
     for i, pose in enumerate(res.poses):
         rot, tr = pose_distance(pose.R, pose.t, R_true, t_true)
         d = max(rot, tr)
@@ -176,7 +177,7 @@ def _labelled(world, bearings, perm) -> tuple:
 
 def _one_record(world, bearings, R, t, focal, digits, rounding) -> dict:
     """Solve one labelled exact scene and write every field of its record (see the module docstring)."""
-    sc = scene(world, bearings)
+    sc = scene(world[:3], bearings[:3])      # D is recorded, not used: no fourth-point selection to pay for
     res = solve_scene(sc, digits)
     truth = None
     if not res.infinite:
