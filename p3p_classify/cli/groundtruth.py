@@ -111,9 +111,9 @@ def cmd_evaluate(ns) -> int:
     if ns.json:
         text = json.dumps(report.to_dict(), indent=1) + "\n"
     elif ns.markdown:
-        text = report.markdown()
+        text = report.markdown(ns.by_stratum)
     else:
-        text = report.table() + "\n"
+        text = report.table(ns.by_stratum) + "\n"
     status = write_text(ns.output, [text])
     if ns.plots and status == 0:
         from p3p_classify.groundtruth.report import plots
@@ -173,6 +173,8 @@ def add_commands(sub) -> None:
     fmt = e.add_mutually_exclusive_group()
     fmt.add_argument("--json", action="store_true", help="the report as JSON (rows: one per solver x kind)")
     fmt.add_argument("--markdown", action="store_true", help="the table as Markdown")
+    e.add_argument("--by-stratum", action="store_true",
+                   help="one table row per solver x kind x stratum (the vanishing conditions as labelled)")
     e.add_argument("-o", "--output", default="-", help="output file (default stdout)")
     e.add_argument("--plots", metavar="DIR", help="write found-rate bars and error plots (PNG) to DIR")
     e.add_argument("--progress", choices=("auto", "always", "never"), default="auto",

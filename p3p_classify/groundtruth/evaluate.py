@@ -169,19 +169,23 @@ class Report:
     rows: list
     strata_rows: list
     meta: dict = field(default_factory=dict)
+    #: (solver, kind) -> the distance from the truth to the nearest returned pose, per scored scene
+    #: (None: nothing finite returned); for plots, not in :meth:`to_dict`
+    distances: dict = field(default_factory=dict, repr=False)
 
     def to_dict(self) -> dict:
         return {"tolerances": self.tolerances, "match_tol": self.match_tol, "rows": self.rows,
                 "strata_rows": self.strata_rows, "meta": self.meta}
 
-    def table(self) -> str:
-        """The terminal table (see :mod:`p3p_classify.groundtruth.report`)."""
+    def table(self, by_stratum: bool = False) -> str:
+        """The terminal table (see :mod:`p3p_classify.groundtruth.report`); ``by_stratum``: one row per stratum."""
         from p3p_classify.groundtruth.report import text_table
-        return text_table(self)
+        return text_table(self, by_stratum)
 
-    def markdown(self) -> str:
+    def markdown(self, by_stratum: bool = False) -> str:
+        """The table in Markdown."""
         from p3p_classify.groundtruth.report import markdown
-        return markdown(self)
+        return markdown(self, by_stratum)
 
 
 def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None, residual_tol: float = 1e-6,
@@ -233,14 +237,15 @@ def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None
         if progress:
             progress(k + 1, len(data))
     kinds = list(dict.fromkeys(rec["kind"] for rec in data))
-    rows, strata_rows = [], []
+    rows, strata_rows, distances_of = [], [], {}
     for name in names:
         for kind in kinds:
             keys = [key for key in per if key[0] == name and key[1] == kind]
             if not keys:
                 continue
-            rows.append(_summarise(name, kind, [s for key in keys for s in per[key][0]],
-                                   [t for key in keys for t in per[key][1]], tols))
+            scores = [s for key in keys for s in per[key][0]]
+            rows.append(_summarise(name, kind, scores, [t for key in keys for t in per[key][1]], tols))
+            distances_of[(name, kind)] = [s["truth_distance"] for s in scores if not s["curve"]]
             for key in sorted(keys, key=lambda k: k[2]):
                 row = _summarise(name, kind, *per[key], tols)
                 row["stratum"] = key[2]
@@ -248,4 +253,4 @@ def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None
     meta = {"records": len(data), "solvers": names, "residual_tol": residual_tol,
             "solver_time_per_scene_s": solver_time / max(len(data), 1),
             "overhead_per_scene_s": overhead / max(len(data), 1)}
-    return Report([tol_key(t) for t in tols], tol_key(match_tol), rows, strata_rows, meta)
+    return Report([tol_key(t) for t in tols], tol_key(match_tol), rows, strata_rows, meta, distances_of)

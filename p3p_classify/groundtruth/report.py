@@ -19,16 +19,17 @@ def _num(v, fmt="{:.2f}") -> str:
     return "-" if v is None else fmt.format(v)
 
 
-def table_rows(report) -> tuple[list, list]:
-    """(header, rows of strings) shared by the terminal table and Markdown."""
+def table_rows(report, by_stratum: bool = False) -> tuple[list, list]:
+    """(header, rows of strings) shared by the terminal table and Markdown; ``by_stratum``: the strata rows."""
     mid = report.match_tol
-    header = ["solver", "kind", "n"] + [f"found {t}" for t in report.tolerances] + [
+    lead = ["solver", "kind"] + (["stratum"] if by_stratum else [])
+    header = lead + ["n"] + [f"found {t}" for t in report.tolerances] + [
         f"input@{mid}", "recovered", "nan", "invalid", "unmatched", "dup", "rot err med", "time us"]
     rows = []
-    for r in report.rows:
+    for r in (report.strata_rows if by_stratum else report.rows):
         explained = None if r["explained"] is None else r["explained"].get(mid)
         rot = r["rotation_error"]["median"] if r["rotation_error"] else None
-        rows.append([r["solver"], r["kind"], str(r["n"])] + [_pct(r["found"][t]) for t in report.tolerances] + [
+        rows.append([r[k] for k in lead] + [str(r["n"])] + [_pct(r["found"][t]) for t in report.tolerances] + [
             _pct(explained), _pct(r["recovered"]), _num(r["nan"]), _num(r["invalid"]), _num(r["unmatched"]),
             _num(r["duplicates"]), _num(rot, "{:.1e}"), _num(r["time_us"]["median"] if r["time_us"] else None, "{:.1f}")])
     return header, rows
@@ -43,11 +44,12 @@ def _curve_lines(report) -> list[str]:
     return out
 
 
-def text_table(report) -> str:
+def text_table(report, by_stratum: bool = False) -> str:
     """Aligned columns for a terminal, then the curve scenes and a legend."""
-    header, rows = table_rows(report)
+    header, rows = table_rows(report, by_stratum)
     widths = [max(len(x) for x in col) for col in zip(header, *rows)]
-    fmt = lambda cells: "  ".join(c.rjust(w) if i >= 2 else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))  # noqa: E731
+    text = header.index("n")
+    fmt = lambda cells: "  ".join(c.rjust(w) if i >= text else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))  # noqa: E731
     lines = [fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows]
     lines += _curve_lines(report)
     lines.append(f"found/input/recovered in percent of the n scored scenes; nan/invalid/unmatched/dup per scene "
@@ -55,10 +57,11 @@ def text_table(report) -> str:
     return "\n".join(lines)
 
 
-def markdown(report) -> str:
+def markdown(report, by_stratum: bool = False) -> str:
     """The same table in Markdown, with the curve scenes below it."""
-    header, rows = table_rows(report)
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" if i < 2 else "---:" for i in range(len(header))) + "|"]
+    header, rows = table_rows(report, by_stratum)
+    text = header.index("n")
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" if i < text else "---:" for i in range(len(header))) + "|"]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
     curves = _curve_lines(report)
     if curves:
@@ -67,7 +70,7 @@ def markdown(report) -> str:
 
 
 def plots(report, scores_dir: str) -> list[str]:
-    """Found-rate bars per kind (one group per solver) and rotation-error quantiles per kind; PNG paths."""
+    """Found-rate bars per kind at each tolerance, and per solver the error distribution per kind; PNG paths."""
     import os
 
     import matplotlib
@@ -86,30 +89,32 @@ def plots(report, scores_dir: str) -> list[str]:
             ax.bar([i + s_i * width for i in range(len(kinds))], vals, width, label=solver)
         ax.set_xticks([i + 0.4 - width / 2 for i in range(len(kinds))], kinds, rotation=45, ha="right")
         ax.set_ylabel(f"true pose found within {tol} (%)")
-        ax.set_ylim(0, 105)
-        ax.legend()
+        ax.set_ylim(0, 120)                      # room above the bars for the legend
+        ax.set_yticks(range(0, 101, 20))
+        ax.legend(ncol=len(solvers), loc="upper center", fontsize=8)
         fig.tight_layout()
         path = os.path.join(scores_dir, f"found_{tol}.png")
         fig.savefig(path, dpi=100)
         plt.close(fig)
         paths.append(path)
-    fig, ax = plt.subplots(figsize=(max(6, len(kinds) * 0.9), 4))
+    floor = 1e-17                       # exact hits (distance 0) drawn at the floor of the log scale
     for solver in solvers:
-        for name, marker in (("median", "o"), ("p90", "^"), ("max", "x")):
-            xs, ys = [], []
-            for i, k in enumerate(kinds):
-                q = by.get((solver, k), {}).get("rotation_error")
-                if q and q[name] > 0:
-                    xs.append(i)
-                    ys.append(q[name])
-            ax.scatter(xs, ys, marker=marker, label=f"{solver} {name}")
-    ax.set_yscale("log")
-    ax.set_xticks(range(len(kinds)), kinds, rotation=45, ha="right")
-    ax.set_ylabel("rotation error of the pose nearest the truth (rad)")
-    ax.legend(fontsize=6)
-    fig.tight_layout()
-    path = os.path.join(scores_dir, "rotation_error.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    paths.append(path)
+        fig, ax = plt.subplots(figsize=(max(6, len(kinds) * 0.9), 4))
+        data, labels = [], []
+        for k in kinds:
+            vals = [max(d, floor) for d in report.distances.get((solver, k), []) if d is not None]
+            if vals:
+                data.append(vals)
+                labels.append(k)
+        if data:
+            ax.boxplot(data, whis=(0, 100))
+            ax.set_xticks(range(1, len(labels) + 1), labels, rotation=45, ha="right")
+        ax.set_yscale("log")
+        ax.set_ylabel("distance from the truth to the nearest pose")
+        ax.set_title(f"{solver}: error per kind (whiskers: min, max)", fontsize=10)
+        fig.tight_layout()
+        path = os.path.join(scores_dir, f"errors_{solver.replace(':', '_').replace('/', '_')}.png")
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        paths.append(path)
     return paths

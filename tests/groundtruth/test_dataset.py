@@ -115,3 +115,15 @@ def test_file_formats_round_trip(small, tmp_path, suffix):
     assert len(back) == len(small)
     for a, b in zip(small, back):
         assert json.loads(json.dumps(a)) == json.loads(json.dumps(b))
+
+
+def test_every_kind_builds_a_consistent_record():
+    from p3p_classify.geometry.generator import KINDS
+    recs = dataset(list(KINDS), n=1, seed=8)
+    assert [r["kind"] for r in recs] == list(KINDS)
+    for r in recs:
+        assert r["curve"] == (r["true_index"] is None) == (r["poses"] == [])
+        if r["kind"] == "circumcircle":
+            assert r["curve"]
+        if not r["curve"]:
+            assert r["rounding"]["distance"] is not None

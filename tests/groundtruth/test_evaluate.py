@@ -116,6 +116,7 @@ def test_strata_rows_and_keys(small):
     assert rep.tolerances == ["1e-03", "5e-07"] and tol_key(1.5e-6) == "1.5e-06"
     assert {r["stratum"] for r in rep.strata_rows if r["kind"] == "a0=0"} == {"a0"}
     assert "generic" in rep.table() and rep.markdown().startswith("| solver")
+    assert "stratum" in rep.table(by_stratum=True).splitlines()[0] and "| a0 |" in rep.markdown(by_stratum=True)
 
 
 def test_bad_solver_names():

@@ -133,3 +133,26 @@ def test_builtin_peers_through_evaluate():
     # measured: AP3P returns no pose near the truth on coplanar rays (0 of 250 scenes)
     assert rows[("opencv-ap3p", "coplanar rays")]["found"]["1e-04"] == 0.0
     assert rows[("poselib", "coplanar rays")]["found"]["1e-06"] == 1.0
+
+
+@pytest.mark.slow
+def test_truth_rounded_is_found_on_every_kind():
+    """Every kind x 30 scenes, relabelled at random: the exact truth rounded to float64 is found at 1e-9,
+    recovered counts one pose of the exact list, and found + explained never exceeds 1 for the peers."""
+    from p3p_classify.geometry.generator import KINDS
+    from p3p_classify.groundtruth import dataset, evaluate
+    data = dataset(list(KINDS), n=30, seed=21, relabel="random", workers=2)
+    truth = {np.array(r["bearings"])[:3].tobytes(): r for r in data}
+
+    def rounded_truth(bearings, world):
+        rec = truth[np.asarray(bearings).tobytes()]
+        return [] if rec["curve"] else [(np.array([[_f(c) for c in row] for row in rec["truth"]["R"]]),
+                                         np.array([_f(c) for c in rec["truth"]["t"]]))]
+    rep = evaluate(data, [("truth", rounded_truth), "opencv-p3p", "opencv-ap3p", "poselib"])
+    for row in rep.rows:
+        if row["n"] == 0:
+            continue
+        if row["solver"] == "truth":
+            assert row["found"]["1e-09"] == 1.0 and row["spurious"] == 0
+        for tol, found in row["found"].items():
+            assert found + row["explained"][tol] <= 1.0 + 1e-12
