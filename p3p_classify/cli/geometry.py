@@ -77,10 +77,8 @@ def _binary(value):
     if isinstance(value, list):
         return [_binary(v) for v in value]
     if isinstance(value, str) and type(value) is not str:
-        try:
-            return to_rational(float(str(value)))
-        except (ValueError, OverflowError):
-            return value
+        as_float = float(str(value))          # NaN/Infinity tokens and 1e400 give a specific InputError below
+        return to_rational(as_float, f"the JSON number {value} read as a float64")
     return value
 
 
@@ -96,13 +94,15 @@ def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, bina
             raise InputError(f"{k}: expected a list of rows, got {shown}")
     if binary:
         given = {k: _binary(v) for k, v in given.items()}
-    args = {k: v if not isinstance(v, list) else _exact_rows(v, k) for k, v in given.items()}
-    echoed = {k: [[str(c) for c in row] for row in v] for k, v in args.items()} if echo else {}
+    args = {k: _exact_rows(v, k) for k, v in given.items()}
+    rows = dict(args)
     s = scene(args.pop("world"), args.pop("bearings", None), pixels=args.pop("pixels", None), K=args.pop("K", None))
+    # echoed once scene() has validated the rows (a malformed row gets its specific error first)
+    echoed = {k: [[str(c) for c in row] for row in v] for k, v in rows.items()} if echo else {}
     res = solve_scene(s, digits)
     return {
         **echoed,
-        "poses": [_pose_dict(pose, digits, exact) for pose in res.poses],
+        "poses": [pose.as_dict(digits, rationals=exact) for pose in res.poses],
         "selected": res.selected,
         "selection": res.selection,
         "components": res.result.components,
@@ -118,18 +118,11 @@ def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, bina
 
 
 def _exact_rows(value, key):
+    """Rows of JSON values -> exact values, keeping those already exact (``--numbers binary`` made them fmpq)."""
     from flint import fmpq
-    return [[c if isinstance(c, fmpq) else exact_value(c, f"{key}[{i}][{j}]", nested=True) for j, c in enumerate(row)]
-            if isinstance(row, list) else exact_value(row, f"{key}[{i}]", nested=True) for i, row in enumerate(value)]
-
-
-def _pose_dict(pose, digits: int, exact: bool) -> dict:
-    """A pose as pose-batch prints it; with ``exact``, exact poses as "n/d" strings instead of decimals."""
-    out = pose.as_dict(digits)
-    if exact and pose.exact:
-        out.update({"R": [[str(v) for v in row] for row in pose.R], "t": [str(v) for v in pose.t],
-                    "depths": [str(v) for v in pose.depths[:3]]})
-    return out
+    one = lambda v, where: v if isinstance(v, fmpq) else exact_value(v, where, nested=True)  # noqa: E731
+    return [[one(c, f"{key}[{i}][{j}]") for j, c in enumerate(row)] if isinstance(row, list) else one(row, f"{key}[{i}]")
+            for i, row in enumerate(value)]
 
 
 def pose_line(line: str, digits: int = 30, exact: bool = False, echo: bool = False, binary: bool = False) -> dict:

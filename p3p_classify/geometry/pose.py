@@ -72,10 +72,16 @@ class Pose:
     solution: object              # the Point (x, y) of ES
     multiplicity: int | None = None
 
-    def as_dict(self, digits: int = 30) -> dict:
-        return {"R": [[_decimal(v, digits) for v in row] for row in self.R],
-                "t": [_decimal(v, digits) for v in self.t],
-                "depths": [_decimal(v, digits) for v in self.depths[:3]],
+    def as_dict(self, digits: int = 30, rationals: bool = False) -> dict:
+        """R, t, depths (A, B, C) as decimals of ``digits`` significant digits, multiplicity, exact.
+
+        ``rationals``: exact entries as exact rationals "n/d" instead (``pose-batch --exact``, datasets).
+        """
+        text = (lambda v: str(v) if isinstance(v, fmpq) else _decimal(v, digits)) if rationals else \
+            (lambda v: _decimal(v, digits))
+        return {"R": [[text(v) for v in row] for row in self.R],
+                "t": [text(v) for v in self.t],
+                "depths": [text(v) for v in self.depths[:3]],
                 "multiplicity": self.multiplicity, "exact": self.exact}
 
     def numpy(self):

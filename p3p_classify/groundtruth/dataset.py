@@ -45,7 +45,7 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import precision
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.geometry.generator import KINDS, generate
-from p3p_classify.geometry.pose import _decimal, solve_scene
+from p3p_classify.geometry.pose import solve_scene
 from p3p_classify.geometry.scenes import scene
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.table.polynomials import condition_value
@@ -69,16 +69,6 @@ def _f(v) -> float:
     """The float64 nearest an exact rational (Python's int division rounds correctly)."""
     v = fmpq(v)
     return int(v.p) / int(v.q)
-
-
-def _text(v, digits: int) -> str:
-    return str(v) if isinstance(v, fmpq) else _decimal(v, digits)
-
-
-def _pose_record(pose, digits: int) -> dict:
-    return {"R": [[_text(v, digits) for v in row] for row in pose.R], "t": [_text(v, digits) for v in pose.t],
-            "depths": [_text(v, digits) for v in pose.depths[:3]], "multiplicity": pose.multiplicity,
-            "exact": pose.exact}
 
 
 def pose_distance(R, t, R_true, t_true) -> tuple[float, float]:
@@ -126,9 +116,8 @@ def rounding_control(world_f, bearings_f, R_true, t_true, digits: int = 20) -> d
     for i, pose in enumerate(res.poses):
         rot, tr = pose_distance(pose.R, pose.t, R_true, t_true)
         d = max(rot, tr)
-        out["poses"].append({"R": [[_text(v, digits) for v in row] for row in pose.R],
-                             "t": [_text(v, digits) for v in pose.t], "multiplicity": pose.multiplicity,
-                             "distance": d})
+        entries = pose.as_dict(digits, rationals=True)
+        out["poses"].append({"R": entries["R"], "t": entries["t"], "multiplicity": pose.multiplicity, "distance": d})
         if out["distance"] is None or d < out["distance"]:
             out["nearest"], out["distance"] = i, d
     return out
@@ -203,7 +192,7 @@ def _one_record(world, bearings, R, t, focal, digits, rounding) -> dict:
         "K": [[_f(c) for c in row] for row in K],
         "fourth_point": {"world": [_f(c) for c in world[3]], "bearing": [_f(c) for c in bearings[3]]},
         "exact_input": {"world": [[str(c) for c in P] for P in world], "bearings": [[str(c) for c in u] for u in bearings]},
-        "poses": [_pose_record(p, digits) for p in res.poses],
+        "poses": [p.as_dict(digits, rationals=True) for p in res.poses],
         "true_index": truth,
         "truth": {"R": [[str(c) for c in row] for row in R], "t": [str(c) for c in t],
                   "depths": [str(d) for d in depths]},

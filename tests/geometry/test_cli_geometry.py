@@ -60,3 +60,15 @@ def test_pose_batch_exact_echo_and_binary(tmp_path):
     dec = json.loads(run_cli("pose-batch", src, "--echo-input").stdout)
     binary = json.loads(run_cli("pose-batch", src, "--echo-input", "--numbers", "binary").stdout)
     assert dec["world"][0][0] == "1/10" and binary["world"][0][0] == "3602879701896397/36028797018963968"
+
+
+def test_pose_batch_new_options_keep_specific_errors(tmp_path):
+    src = tmp_path / "bad.jsonl"
+    src.write_text('{"world": [[0,0,0],[1,0,0],[0,1,0]], "bearings": [[0,0,1],[1e400,0,1],[0,1,1]]}\n'
+                   '{"world": [1,2,3], "bearings": [[0,0,1],[1,0,1],[0,1,1]]}\n')
+    out = run_cli("pose-batch", src, "--numbers", "binary", "--echo-input").stdout
+    binary = [json.loads(ln)["error"] for ln in out.splitlines()]
+    assert binary[0] == "not a finite number: inf (for the JSON number 1e400 read as a float64)"
+    assert binary[1].startswith("world[0]: expected 3 coordinates, got the number 1")
+    echoed = [json.loads(ln)["error"] for ln in run_cli("pose-batch", src, "--echo-input").stdout.splitlines()]
+    assert echoed[0] is None and echoed[1] == binary[1]
