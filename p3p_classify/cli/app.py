@@ -74,7 +74,7 @@ def _cmd_batch(ns) -> int:
 
 
 def _cmd_derive(ns) -> int:
-    from p3p_classify.derive.checks import check_names, run_checks
+    from p3p_classify.derive.registry import check_names, run_checks
     if ns.list:
         for name, doc in check_names():
             print(f"{name:28s} {doc}")
