@@ -5,7 +5,8 @@ the ring :data:`p3p_classify.table.text.FLINT_RING`); nothing is evaluated numer
 The table's polynomials come from :func:`p3p_classify.table.text.flint_namespace` (:func:`F`),
 and the table itself is read from :mod:`p3p_classify.table.decomposition` at call time, so a
 test that mutates the table is seen by every proof.  sympy is used only for Groebner bases of
-small ideals (:func:`ideal_contains`, :func:`groebner`).
+small ideals (:func:`ideal_contains`, :func:`groebner`) and, in check_gram, for a 3x3 determinant;
+nothing in the solver imports it.
 
 * :func:`prem` pseudo-divides; :func:`divides` decides exact divisibility;
 * :func:`uncertified` and :func:`essential` use factorisation over Z to decide whether a

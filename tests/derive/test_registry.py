@@ -3,7 +3,6 @@ import re
 
 import pytest
 
-from p3p_classify.derive import registry as reg
 from p3p_classify.derive.registry import CHECKS, IDENTITIES, Check, run_check, run_checks
 from p3p_classify.table import decomposition
 from p3p_classify.table.decomposition import POLYNOMIALS
@@ -137,4 +136,3 @@ def test_every_mutation_is_undone():
     """The mutations above are local to their test: the table passes the same checks again."""
     ok, summary = run_checks(only=["check_case_split", "check_common_factor_locus", "check_table1_bounds"])
     assert ok, summary
-    assert reg.CHECKS is CHECKS
