@@ -49,3 +49,11 @@ def test_a_witness_where_the_row_does_not_apply_is_refused(monkeypatch):
     monkeypatch.setitem(WITNESSES, "TS12", WITNESSES["TS19"])      # a = 0, b = 1: TS19 carves it out of TS12
     ok, log = bound_proof(ROW["TS12"])
     assert not ok and "does not apply at the witness" in log[0], log
+
+
+def test_a_witness_below_the_bound_is_refused(monkeypatch):
+    """At (-1, -1, 1, 3, 3) TS1 applies but R has repeated roots: 2 distinct solutions, no witness for 4."""
+    assert count_solutions(ROW["TS1"], _point(-1, -1, 1, 3, 3)) == 2
+    monkeypatch.setitem(WITNESSES, "TS1", ("-1", "-1", "1", "3", "3"))
+    ok, log = bound_proof(ROW["TS1"])
+    assert not ok and "has 2 solutions, not 4" in log[0], log
