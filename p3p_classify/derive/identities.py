@@ -25,7 +25,7 @@ p, q, r, a, b, x, y = SYMS
 
 
 def at_x_equals_p_over_r(f, k: int):
-    """r^k f(p/r) for f of degree <= k in x (exact: the substitution, homogenised)."""
+    """r^k f(p/r) for f of degree <= k in x (exact: the substitution, homogenised); None if f has higher degree."""
     cs = coeffs(f, "x")
     if len(cs) - 1 > k:
         return None
