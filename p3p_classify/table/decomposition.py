@@ -14,7 +14,7 @@ stratum's ``nonzero`` list.  A set applies at a parameter point when every
 ``zero`` condition vanishes, no ``nonzero`` condition vanishes and no set named in
 ``unless`` applies.
 
-Every entry is re-derived or verified by :mod:`p3p_classify.derive.checks`
+Every entry is re-derived or verified by :mod:`p3p_classify.derive` (the registry in :mod:`p3p_classify.derive.registry`)
 (``p3p-classify derive --check``); docs/errata.md says where and why it differs
 from the seed.
 """
