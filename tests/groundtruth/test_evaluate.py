@@ -13,9 +13,14 @@ def _f(text):
     return int(num) / int(den or 1) if den else float(num)
 
 
+def _key(bearings, world):
+    return np.asarray(bearings, dtype=float)[:3].tobytes() + np.asarray(world, dtype=float)[:3].tobytes()
+
+
 def _lookup(data):
-    """bearings bytes -> record, so a fake solver can answer from the exact truth."""
-    return {np.array(r["bearings"], dtype=float)[:3].tobytes(): r for r in data}
+    """(bearings, world) bytes -> record, so a fake solver can answer from the exact truth.  Bearings alone
+    are not enough: danger-cylinder scenes of different sizes can share their bearings."""
+    return {_key(r["bearings"], r["world"]): r for r in data}
 
 
 def _truth(rec):
@@ -26,7 +31,7 @@ def _fake(data, answer):
     table = _lookup(data)
 
     def solver(bearings, world):
-        return answer(table[np.asarray(bearings).tobytes()])
+        return answer(table[_key(bearings, world)])
     return solver
 
 

@@ -142,10 +142,11 @@ def test_truth_rounded_is_found_on_every_kind():
     from p3p_classify.geometry.generator import KINDS
     from p3p_classify.groundtruth import dataset, evaluate
     data = dataset(list(KINDS), n=30, seed=21, relabel="random", workers=2)
-    truth = {np.array(r["bearings"])[:3].tobytes(): r for r in data}
+    key = lambda bearings, world: np.asarray(bearings)[:3].tobytes() + np.asarray(world)[:3].tobytes()  # noqa: E731
+    truth = {key(r["bearings"], r["world"]): r for r in data}    # bearings alone can repeat (danger cylinder)
 
     def rounded_truth(bearings, world):
-        rec = truth[np.asarray(bearings).tobytes()]
+        rec = truth[key(bearings, world)]
         return [] if rec["curve"] else [(np.array([[_f(c) for c in row] for row in rec["truth"]["R"]]),
                                          np.array([_f(c) for c in rec["truth"]["t"]]))]
     rep = evaluate(data, [("truth", rounded_truth), "opencv-p3p", "opencv-ap3p", "poselib"])
