@@ -9,17 +9,28 @@ that no seed set gives the solutions of TS12..TS19.
 """
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import lru_cache, wraps
 
 import sympy as sp
 
 from p3p_classify.errata.algebra import T, a, b, p, q, r, rational, seed_factor, solve_linear
-from p3p_classify.errata.seed import SEED_T, S
+from p3p_classify.errata.seed import SEED, SEED_T, S
+from p3p_classify.table.decomposition import POLYNOMIALS
 
 __all__ = ["seed_strata", "identically_vanishing_factors", "seed_cover"]
 
 
-@lru_cache(maxsize=None)
+def _per_text(fn):
+    """Cache ``fn()`` (seconds of sympy) per text of THE TABLE and of the transcription, which tests change."""
+    cached = lru_cache(maxsize=2)(lambda key: fn())
+
+    @wraps(fn)
+    def current():
+        return cached((tuple(POLYNOMIALS.items()), tuple(SEED.items())))
+    return current
+
+
+@_per_text
 def seed_strata() -> dict:
     """Each seed set's parameter equations (with their main variables) and the initial of its x-equation.
 
@@ -41,7 +52,7 @@ def seed_strata() -> dict:
     }
 
 
-@lru_cache(maxsize=None)
+@_per_text
 def identically_vanishing_factors() -> dict:
     """For each seed set (missing equations restored), the factors of its T_i that vanish on its whole stratum."""
     out = {}

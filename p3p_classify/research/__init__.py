@@ -1,4 +1,4 @@
-"""Research tools beside the layers: exact stratum samplers and solution-count maps.
+"""Research tools beside the layers: exact stratum samplers, solution-count maps, the physical-maximum search.
 
 May import: any layer; nothing in the layers imports this package.
 """
