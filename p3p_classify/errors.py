@@ -18,7 +18,8 @@ message in ``"error"`` (see :data:`EXIT_CODES`).
 """
 from __future__ import annotations
 
-__all__ = ["P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError", "EXIT_CODES", "exit_code"]
+__all__ = ["P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError", "EXIT_CODES", "exit_code",
+           "describe", "elide", "MAX_MESSAGE"]
 
 
 class P3PError(Exception):
@@ -41,8 +42,9 @@ class InternalError(P3PError, RuntimeError):
     """A failed self-check inside p3p_classify (a bug: the input is not at fault)."""
 
 
-#: Exit status of the command line for each error class (most specific first);
-#: 1 is a failed check (``derive --check``), 130 an interrupt.
+#: Exit status of the command line for each error class (most specific first); anything that is
+#: not a P3PError is a bug and exits 4 too.  Besides these: 1 is a failed check (``derive --check``)
+#: or a file that cannot be read or written, 130 an interrupt (Ctrl-C), 141 a closed output pipe.
 EXIT_CODES = ((GeometryError, 2), (InputError, 2), (PrecisionError, 3), (InternalError, 4), (P3PError, 4))
 
 
@@ -56,3 +58,43 @@ def exit_code(error: BaseException) -> int:
         if isinstance(error, cls):
             return code
     return 4
+
+
+#: The longest message :func:`describe` returns (characters); longer ones are elided in the middle.
+MAX_MESSAGE = 1000
+
+
+def elide(text: str, limit: int = MAX_MESSAGE) -> str:
+    """``text`` shortened in the middle to at most about ``limit`` characters, saying how much went.
+
+    >>> elide("x" * 30, 20)
+    'xxxxxxxx[... 14 characters elided ...]xxxxxxxx'
+    """
+    if len(text) <= limit:
+        return text
+    keep = max(limit // 2 - 2, 1)
+    return f"{text[:keep]}[... {len(text) - 2 * keep} characters elided ...]{text[-keep:]}"
+
+
+def describe(error: BaseException) -> str:
+    """The one-line message the command line prints (after ``error: ``) and JSON lines carry in ``"error"``.
+
+    Input and geometry errors are their message; a precision cap says so; anything else (an
+    :class:`InternalError` or an exception p3p_classify does not raise on purpose) is marked as a bug.
+    Messages are capped at :data:`MAX_MESSAGE` characters.
+
+    >>> describe(InputError("zero denominator in '1/0'"))
+    "zero denominator in '1/0'"
+    >>> describe(PrecisionError("could not separate the roots at 2^-4096"))
+    'precision limit reached: could not separate the roots at 2^-4096'
+    >>> describe(ZeroDivisionError("division by zero"))
+    'internal error (a bug, please report): ZeroDivisionError: division by zero'
+    """
+    text = " ".join(str(error).split()) or type(error).__name__      # one line
+    if isinstance(error, InputError):
+        return elide(text)
+    if isinstance(error, PrecisionError):
+        return elide(f"precision limit reached: {text}")
+    if isinstance(error, InternalError):
+        return elide(f"internal error (a bug, please report): {text}")
+    return elide(f"internal error (a bug, please report): {type(error).__name__}: {text}")

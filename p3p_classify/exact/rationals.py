@@ -6,6 +6,11 @@ Python ``float`` (read as the exact binary value it holds, so ``0.1`` is
 3602879701896397/36028797018963968), numpy integers and floats (likewise, longdouble too), sympy
 ``Rational`` and flint ``fmpz``/``fmpq``.
 
+Limits (each refused at once with a specific :class:`InputError`): a numerator or denominator,
+as written, of more than :data:`MAX_DIGITS` (1000) decimal digits -- so ``"1e-999"`` is read and
+``"1e-1000"`` is not; text with a digit separator (``"1_000"``) or non-ASCII digits; NaN and
+infinities.  Parsing is linear in the length of the text.
+
 >>> to_rational("-3/7")
 -3/7
 >>> to_rational("0.1")
@@ -31,35 +36,65 @@ from p3p_classify.errors import InputError
 __all__ = ["InputError", "to_rational", "to_rationals"]
 
 
-_FRACTION = re.compile(r"^\s*([+-]?[0-9]+)\s*/\s*([+-]?[0-9]+)\s*$", re.ASCII)
-_DECIMAL = re.compile(r"^\s*[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE]([+-]?[0-9]+))?\s*$", re.ASCII)
+_FRACTION = re.compile(r"([+-]?[0-9]+)\s*/\s*([+-]?[0-9]+)", re.ASCII)
+_DECIMAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?", re.ASCII)
 
-# A decimal exponent beyond this is refused: "1e999999999" is 11 characters but a
-# billion-digit integer (the text itself may be as long as you like).
-MAX_EXPONENT = 100_000
+#: The size limit of one input number: its numerator and its denominator, as written (before
+#: reduction), have at most this many decimal digits; so 1e-999 is accepted and 1e-1000
+#: (denominator 10^1000, 1001 digits) is refused.  Beyond it the solver's cost grows quickly
+#: (near-degenerate points with 1000-digit parameters take seconds, 3000 digits a minute).
+MAX_DIGITS = 1000
+#: Text longer than this (after stripping spaces) cannot be a number within the limit: refused
+#: before any parsing, so a megabyte of digits costs nothing.
+MAX_TEXT = 2 * MAX_DIGITS + 32
+_BOUND = fmpz(10) ** MAX_DIGITS     # |numerator| < _BOUND and denominator < _BOUND
+_LIMIT = f"the limit is {MAX_DIGITS} digits in the numerator and in the denominator"
 
 
-def _from_fraction(value: Fraction) -> fmpq:
-    return fmpq(value.numerator, value.denominator)
+def _digit_count(n: fmpz) -> str:
+    """Decimal digits of |n| for a message: exact when cheap, else a lower bound (no quadratic str())."""
+    bits = abs(n).bit_length() if isinstance(n, int) else int(abs(n).bit_length())
+    if bits < 12000:
+        return str(len(str(abs(int(n)))))
+    return f"more than {int((bits - 1) * 0.30102999566398)}"
 
 
-def _integer(text: str) -> int:
-    # int(str) refuses more than 4300 digits (CVE-2020-10735); Decimal has no such limit
-    return int(text) if len(text) < 4000 else int(Decimal(text))
+def _check_size(num, den, shown: str, what: str) -> None:
+    """Refuse a value whose numerator or denominator has more than MAX_DIGITS digits (O(1) comparisons)."""
+    num, den = fmpz(num), fmpz(den)
+    for part, n in (("numerator", num), ("denominator", den)):
+        if abs(n) >= _BOUND:
+            raise InputError(f"too many digits: the {part} of {shown} has {_digit_count(n)} digits; {_LIMIT}{what}")
+
+
+def _written_size(shown: str, what: str, mantissa_digits: int, exponent: int) -> None:
+    """Refuse mantissa * 10^exponent when its numerator or denominator as written is beyond the limit,
+    before building it (1e999999999 is 11 characters but a billion-digit integer)."""
+    if not mantissa_digits:
+        return                                           # zero
+    if abs(exponent) > MAX_DIGITS:
+        raise InputError(f"exponent too large: {shown} (|exponent| > {MAX_DIGITS}); {_LIMIT}{what}")
+    for part, digits in (("numerator", mantissa_digits + max(exponent, 0)), ("denominator", 1 + max(-exponent, 0))):
+        if digits > MAX_DIGITS:
+            raise InputError(f"too many digits: the {part} of {shown} has {digits} digits; {_LIMIT}{what}")
 
 
 def _from_text(text: str, what: str) -> fmpq:
-    m = _FRACTION.match(text)
-    if m:
-        num, den = _integer(m.group(1)), _integer(m.group(2))
-        if den == 0:
-            raise InputError(f"zero denominator in {_show(text)}{what}")
-        return fmpq(num, den)
+    """Parse a number's text in linear time (after a length check that refuses oversize text at once)."""
     stripped = text.strip()
     if not stripped:
         raise InputError(f"empty string is not a number{what}")
-    m = _DECIMAL.match(text)
-    if not m:
+    if len(stripped) > MAX_TEXT:
+        raise InputError(f"too many digits: {_show(stripped)} is longer than any number within the limit; {_LIMIT}{what}")
+    m = _FRACTION.fullmatch(stripped)
+    if m:
+        num, den = int(m.group(1)), int(m.group(2))
+        if den == 0:
+            raise InputError(f"zero denominator in {_show(text)}{what}")
+        _check_size(num, abs(den), _show(stripped), what)
+        return fmpq(num, den)
+    m = _DECIMAL.fullmatch(stripped)
+    if not m or not (m.group(2) or m.group(3)):
         try:
             finite = Decimal(stripped).is_finite()
         except (InvalidOperation, ValueError):
@@ -67,9 +102,14 @@ def _from_text(text: str, what: str) -> fmpq:
         if not finite:
             raise InputError(f"not a finite number: {_show(text)}{what}")
         raise InputError(f"not a number: {_show(text)}{what}")
-    if m.group(1) is not None and abs(_integer(m.group(1))) > MAX_EXPONENT:
-        raise InputError(f"exponent too large (|e| > {MAX_EXPONENT}): {_show(text)}{what}")
-    return _from_fraction(Fraction(Decimal(stripped)))
+    sign, whole, frac, exp_text = m.group(1), m.group(2), m.group(3) or "", m.group(4)
+    mantissa = (whole + frac).lstrip("0")
+    exponent = (int(exp_text) if exp_text is not None else 0) - len(frac)     # value = mantissa * 10^exponent
+    _written_size(_show(stripped), what, len(mantissa), exponent)
+    if not mantissa:
+        return fmpq(0)
+    num = int(sign + mantissa)
+    return fmpq(num * 10 ** exponent) if exponent >= 0 else fmpq(num, 10 ** -exponent)
 
 
 def _show(text: str, limit: int = 60) -> str:
@@ -79,41 +119,48 @@ def _show(text: str, limit: int = 60) -> str:
     return repr(text[:limit // 2] + "..." + text[-limit // 4:]) + f" ({len(text)} characters)"
 
 
+def _checked(num, den, value, what: str) -> fmpq:
+    _check_size(num, den, f"this {type(value).__name__}", what)
+    return fmpq(num, den)
+
+
 def to_rational(value, name: str | None = None) -> fmpq:
     """Return ``value`` as an exact ``fmpq``; raise :class:`InputError` with a specific reason."""
     what = f" (for {name})" if name else ""
     if isinstance(value, bool) or type(value).__name__ in ("bool_", "bool"):     # numpy.bool_ too
         raise InputError(f"a boolean is not a number{what}: {value!r}")
     if isinstance(value, fmpq):
-        return value
+        return _checked(value.p, value.q, value, what)
     if isinstance(value, (fmpz, int)):
-        return fmpq(int(value))
+        return _checked(value, 1, value, what)
     if isinstance(value, Fraction):
-        return _from_fraction(value)
+        return _checked(value.numerator, value.denominator, value, what)
     if isinstance(value, str):
         return _from_text(value, what)
     if isinstance(value, Decimal):
         if not value.is_finite():
             raise InputError(f"not a finite number: {value!r}{what}")
-        if abs(value.as_tuple().exponent) > MAX_EXPONENT:
-            raise InputError(f"exponent too large (|e| > {MAX_EXPONENT}): {value!r}{what}")
-        return _from_fraction(Fraction(value))
+        sign, digits, exponent = value.as_tuple()
+        mantissa = "".join(map(str, digits)).lstrip("0")
+        _written_size(_show(str(value)), what, len(mantissa), exponent)
+        num = int(("-" if sign else "") + (mantissa or "0"))
+        return fmpq(num * 10 ** exponent) if exponent >= 0 else fmpq(num, 10 ** -exponent)
     if isinstance(value, float) or (type(value).__module__ == "numpy" and hasattr(value, "as_integer_ratio")):
         try:                         # float, numpy float16/32/64/longdouble: the exact binary value
             num, den = value.as_integer_ratio()
         except (OverflowError, ValueError):
             raise InputError(f"not a finite number: {value!r}{what}") from None
-        return fmpq(int(num), int(den))
+        return _checked(int(num), int(den), value, what)      # numpy.longdouble can exceed the limit
     if isinstance(value, Integral):  # numpy integers
-        return fmpq(int(value))
+        return _checked(int(value), 1, value, what)
     if isinstance(value, Rational):  # numbers.Rational protocol
         den = int(value.denominator)
         if den == 0:
             raise InputError(f"zero denominator{what}")
-        return fmpq(int(value.numerator), den)
+        return _checked(int(value.numerator), den, value, what)
     # sympy Rational / Integer without importing sympy
     if getattr(value, "is_Rational", False):
-        return fmpq(int(value.p), int(value.q))
+        return _checked(int(value.p), int(value.q), value, what)
     if getattr(value, "is_Number", False) or getattr(value, "is_number", False):
         raise InputError(f"not an exact rational (irrational or floating sympy number): {value!r}{what}")
     raise InputError(f"not a number: {value!r} of type {type(value).__name__}{what}")
