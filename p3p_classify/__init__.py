@@ -2,18 +2,37 @@
 
 The public API: :func:`solve` and :func:`classify` (parameters p, q, r, a, b as exact
 rationals), :func:`scene` and :func:`solve_scene` (world points and bearings -> poses),
-their result types and the errors.  The layers, from the bottom up (each imports only
-the ones before it): ``errors`` -> ``exact`` -> ``table`` -> ``verify`` -> ``engine`` ->
-``geometry`` -> ``io`` -> ``cli``; the tools ``derive``, ``errata`` and ``research`` sit
-beside them and are imported by nothing in the layers.
+their result types (:class:`SolveResult`, :class:`Classification`, :class:`Scene`,
+:class:`SceneResult`, :class:`Pose`) and the errors (:class:`P3PError` and its subclasses
+:class:`InputError`, :class:`GeometryError`, :class:`PrecisionError`, :class:`InternalError`).
+The layers, from the bottom up (each imports only the ones before it): ``errors`` -> ``exact``
+-> ``table`` -> ``verify`` -> ``engine`` -> ``geometry`` -> ``io`` -> ``cli``; the tools
+``derive``, ``errata`` and ``research`` sit beside them and are imported by nothing in the layers.
 
 The geometry names load on first use, which keeps ``batch`` start-up light.
 
 >>> from p3p_classify import solve, classify
 >>> classify(0, "1/2", 0, "1/3", "2/3").components
 [12]
->>> solve(0, "1/2", 0, "1/3", "2/3").solutions[0].digits(8)
+>>> res = solve(0, "1/2", 0, "1/3", "2/3")
+>>> res.n_complex, res.n_real, len(res.solutions)
+(2, 2, 1)
+>>> res.solutions[0].digits(8)
 ('4', '2.5495098')
+>>> from p3p_classify import scene, solve_scene
+>>> s = scene([[0, 0, 4], [6, 0, 8], [0, 4, 3], [2, 2, 6]],     # A, B, C and a fourth point D
+...           [[0, 0, 1], [3, 0, 4], [0, 4, 3], [1, 1, 3]])     # bearings (any positive length)
+>>> s.params
+(24/25, 6/5, 8/5, 77/52, 17/52)
+>>> pose = solve_scene(s).poses[0]
+>>> pose.t, pose.depths[:3]
+((0, 0, 0), (4, 10, 5))
+>>> from p3p_classify import InputError
+>>> try:
+...     solve(1, 1, 1, 1, "1/0")
+... except InputError as e:
+...     print(e)
+zero denominator in '1/0' (for b)
 """
 from importlib import import_module
 
@@ -31,10 +50,12 @@ _LAZY = {"scene": "p3p_classify.geometry.scenes", "Scene": "p3p_classify.geometr
 
 
 def __getattr__(name):
+    """The geometry names, imported on first use."""
     if name in _LAZY:
         return getattr(import_module(_LAZY[name]), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def __dir__():
-    return sorted(list(globals()) + __all__)
+    """Every name, the lazy ones included."""
+    return sorted(set(globals()) | set(__all__))

@@ -1,21 +1,44 @@
-"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate | map`` (thin client of the library API)."""
+"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate | map``.
+
+Thin clients of the library.  Exit status: 0 done; 1 a failed check (``derive --check``) or a
+file that cannot be read or written; 2 bad input or arguments; 3 a precision limit; 4 an
+internal error (a bug: please report it); 130 interrupted (Ctrl-C); 141 the output pipe was
+closed (quietly, as ``head`` expects).  Words of the output: docs/glossary.md.
+"""
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+from functools import lru_cache
 
-from p3p_classify.cli.args import positive_int, protect_negatives
-from p3p_classify.io.jsonl import exact_value, record, run
-from p3p_classify.exact.rationals import InputError, to_rational
-from p3p_classify.io.report import result_to_dict
+from p3p_classify import __version__
 from p3p_classify.cli import geometry as cli_geometry
 from p3p_classify.cli import maps as cli_maps
+from p3p_classify.cli.args import positive_int, protect_values, restore_values
+from p3p_classify.errors import InputError, describe, exit_code
+from p3p_classify.exact.rationals import to_rational
+from p3p_classify.io.jsonl import exact_value, record, run
+from p3p_classify.io.report import result_to_dict
+from p3p_classify.io.words import REALIZABILITY, ROUTES, condition_phrase
 
 KEYS = ("p", "q", "r", "a", "b")
+#: what each parameter is, for ``solve --help``
+PARAMETER_HELP = {"p": "2 cos(angle BOC), the angle between the rays to B and C",
+                  "q": "2 cos(angle AOC)", "r": "2 cos(angle AOB)",
+                  "a": "|BC|^2 / |AB|^2", "b": "|AC|^2 / |AB|^2"}
+#: ``solve --verify [ROUTE]``: the routes (``--verify`` alone takes the first)
+VERIFY_ROUTES = tuple(ROUTES)
+WARM_POINT = ("1/3", "2/5", "-1/7", "6/5", "3/4")
+GLOSSARY = "docs/glossary.md"
 
 
-RESERVED = ("components", "solutions", "error")     # output keys that win even on a failed line
+@lru_cache(maxsize=None)
+def result_keys() -> tuple:
+    """The keys of a result record (io.report decides them; read off one solved point)."""
+    from p3p_classify.engine.solve import solve_point
+    return tuple(result_to_dict(solve_point(tuple(to_rational(v) for v in WARM_POINT))))
 
 
 def _solve_params(obj, digits: int, exact: bool) -> dict:
@@ -28,45 +51,120 @@ def _solve_params(obj, digits: int, exact: bool) -> dict:
 
 
 def solve_line(line: str, digits: int = 30, exact: bool = False) -> dict:
-    """One ``batch`` line: {p, q, r, a, b, ...} in, the result (or a specific error) out."""
-    return record(line, KEYS, lambda obj: _solve_params(obj, digits, exact), RESERVED)
+    """One ``batch`` line: {p, q, r, a, b, ...} in, the result (or a specific error) out.
+
+    A failed line carries every result key (null) and the error, so every line has the same keys.
+
+    >>> solve_line('{"p": 0, "q": "1/2", "r": 0, "a": "1/3", "b": "2/3", "id": 7}')["solutions"][0]["x"]
+    '4'
+    >>> row = solve_line('{"p": 1, "id": 8}')
+    >>> row["id"], row["components"], row["error"]
+    (8, None, 'missing key(s): q, r, a, b')
+    """
+    keys = result_keys()
+    return record(line, KEYS, lambda obj: _solve_params(obj, digits, exact), keys, dict.fromkeys(keys))
+
+
+# ---- solve: the text report ---------------------------------------------------------------------------
+
+def _poly_text(coeffs) -> str:
+    """Integer coefficients (constant term first) as a polynomial in t, e.g. 't^2 - 2'."""
+    terms = []
+    for k in range(len(coeffs) - 1, -1, -1):
+        c = int(coeffs[k])
+        if c == 0:
+            continue
+        mag = abs(c)
+        body = ("" if mag == 1 and k else str(mag)) + ("" if k == 0 else "t" if k == 1 else f"t^{k}")
+        terms.append(("- " if c < 0 else "+ ") + body)
+    text = " ".join(terms) or "0"
+    return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def _count(n: int, word: str) -> str:
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def _curve_lines(curves) -> list[str]:
+    out = []
+    for c in curves:
+        if isinstance(c, dict):          # {"equation": ..., "physical": bool}
+            where = "meets the physical region" if c.get("physical") else "no physical point"
+            out.append(f"{c['equation']} = 0, {where}")
+        else:                            # the equation alone (before physical curves were reported)
+            out.append(f"{c} = 0")
+    return out
+
+
+def _realizable_line(rep: dict) -> str:
+    failed = [k for k in rep.get("failed", []) if k != "seed_I0_nonzero"]     # not a scene condition
+    if rep.get("realizable"):
+        text = "yes, some real scene has these parameters"
+    else:
+        text = "no real scene has these parameters: " + "; ".join(
+            f"not ({REALIZABILITY.get(k, k)})" for k in failed)
+    if "has_physical_solution" in rep:
+        text += "; " + ("has" if rep["has_physical_solution"] else "no") + " physical solution"
+    return text
+
+
+def solve_text(d: dict, shown: list, verified: str | None = None) -> str:
+    """The text report of ``solve`` for the record ``d`` (see :func:`io.report.result_to_dict`)."""
+    lines = ["parameters      " + "  ".join(f"{k} = {v}" for k, v in zip(KEYS, shown))]
+    sets = ", ".join(d["triangular_sets"])
+    lines.append(("components      " if len(d["components"]) > 1 else "component       ")
+                 + ", ".join(f"C{c}" for c in d["components"])
+                 + f"  (triangular set{'s' if len(d['triangular_sets']) > 1 else ''} {sets})")
+    if d["vanishing"]:
+        for i, name in enumerate(d["vanishing"]):
+            lines.append(("vanishing       " if i == 0 else " " * 16) + condition_phrase(name))
+    else:
+        lines.append("vanishing       none of the table's conditions")
+    coplanar = "G" in d["vanishing"]
+    lines.append("rays            " + ("coplanar rays (G = 0): the camera centre lies in the plane of A, B, C"
+                                       if coplanar else "not coplanar"))
+    lines.append(f"solutions       {d['n_complex']} complex, {d['n_real']} real, {len(d['solutions'])} physical"
+                 + ("; and a curve of solutions" if d["infinite"] else ""))
+    for i, s in enumerate(d["solutions"], 1):
+        lines.append(f"  [{i}] x = {s['x']}")
+        lines.append(f"      y = {s['y']}   multiplicity {s['multiplicity']}")
+        for k in ("x", "y") if "exact" in s else ():
+            form = s["exact"][k]
+            lines.append(f"      {k} is the root of {_poly_text(form['polynomial'])} "
+                         f"in [{form['interval'][0]}, {form['interval'][1]}]")
+    for i, text in enumerate(_curve_lines(d["curves"]) if d["infinite"] else []):
+        lines.append(("curve           " if i == 0 else " " * 16) + "curve of solutions " + text)
+    lines.append("realizable      " + _realizable_line(d["realizable"]))
+    for row in d["table1"]:
+        head = f"table 1         {row['set']} (C{row['component']}): "
+        if row["bound"] is None:
+            lines.append(head + f"a curve ({row['count']} isolated), no bound")
+        elif row["exceeded"]:
+            lines.append(head + f"{_count(row['count'], 'solution')} > bound {row['bound']}  EXCEEDED")
+        else:
+            lines.append(head + f"{_count(row['count'], 'solution')} <= bound {row['bound']}")
+    for w in d["warnings"]:
+        lines.append(f"warning         {w}")
+    if verified:
+        lines.append(f"verified        {ROUTES.get(verified, verified)} finds the same solutions and multiplicities")
+    lines.append(f"words           {GLOSSARY}")
+    return "\n".join(lines)
 
 
 def _cmd_solve(ns) -> int:
     from p3p_classify.engine.solve import solve
-    try:
-        res = solve(*ns.params, verify=ns.verify)
-    except InputError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    params = [ns.p, ns.q, ns.r, ns.a, ns.b]
+    res = solve(*params, verify=ns.verify or False)
     d = result_to_dict(res, ns.digits, ns.exact)
     if ns.json:
         print(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
-        return 0
-    shown = [v.strip() for v in ns.params]
-    print("parameters      " + " ".join(f"{k}={v}" for k, v in zip(KEYS, shown)))
-    print(f"components      {d['components']}   triangular sets {d['triangular_sets']}")
-    print(f"vanishing       {', '.join(d['vanishing']) or '-'}")
-    print(f"solutions       {d['n_complex']} complex, {d['n_real']} real, {len(d['solutions'])} physical"
-          + ("   INFINITE: curve(s) " + ", ".join(d["curves"]) if d["infinite"] else ""))
-    for i, s in enumerate(d["solutions"]):
-        print(f"  [{i}] x = {s['x']}\n      y = {s['y']}   multiplicity {s['multiplicity']}")
-    failed = d["realizable"]["failed"]
-    print(f"realizable      {d['realizable']['realizable']}" + (f"  (fails: {', '.join(failed)})" if failed else ""))
-    for row in d["table1"]:
-        if row["bound"] is None:
-            print(f"table 1         {row['set']} (C{row['component']}): a curve ({row['count']} isolated), no bound")
-            continue
-        relation = f"> {row['bound']}  EXCEEDED" if row["exceeded"] else f"<= {row['bound']}"
-        print(f"table 1         {row['set']} (C{row['component']}): {row['count']} {relation}")
-    for w in d["warnings"]:
-        print(f"warning         {w}")
+    else:
+        print(solve_text(d, [v.strip() for v in params], ns.verify))
     return 0
 
 
 def _warm():
-    from p3p_classify.engine.solve import solve_point
-    solve_point(tuple(to_rational(v) for v in ("1/3", "2/5", "-1/7", "6/5", "3/4")))
+    result_keys()                   # solves one point: compiles and caches the engine
 
 
 def _cmd_batch(ns) -> int:
@@ -83,28 +181,41 @@ def _cmd_derive(ns) -> int:
     try:
         ok, summary = run_checks(verbose=ns.verbose, only=only)
     except KeyError as e:
-        print(f"error: {e.args[0]}", file=sys.stderr)
-        return 2
+        raise InputError(e.args[0]) from None
     print(summary)
     return 0 if ok else 1
 
 
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="p3p-classify", description=__doc__)
-    sub = ap.add_subparsers(dest="command", required=True)
-    s = sub.add_parser("solve", help="classify and solve one instance")
-    s.add_argument("params", nargs=5, metavar=("P", "Q", "R", "A", "B"))
+    """The argparse parser of every subcommand."""
+    ap = argparse.ArgumentParser(prog="p3p-classify", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--version", action="version", version=f"p3p-classify {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    s = sub.add_parser("solve", help="classify and solve one instance",
+                       description="Classify and solve one instance exactly.  Values: integers, fractions "
+                                   "(-3/7) or decimals (0.125, 1e-3), read exactly; negative values work "
+                                   f"as they are.  Words of the output: {GLOSSARY}.")
+    for k in KEYS:
+        s.add_argument(k, metavar=k.upper(), help=PARAMETER_HELP[k])
     s.add_argument("--digits", type=positive_int, default=30, help="significant digits of each decimal (default 30)")
-    s.add_argument("--json", action="store_true")
-    s.add_argument("--exact", action="store_true", help="include defining polynomials and isolating intervals")
-    s.add_argument("--verify", action="store_true", help="cross-check with the independent route")
+    s.add_argument("--json", action="store_true", help="print the batch format (one JSON object)")
+    s.add_argument("--exact", action="store_true", help="also print each solution's defining polynomial and "
+                                                         "isolating interval")
+    s.add_argument("--verify", nargs="?", const=VERIFY_ROUTES[0], choices=VERIFY_ROUTES, default=None,
+                   metavar="ROUTE", help="cross-check with another route and say so: "
+                   + "; ".join(f"{k}: {v}" for k, v in ROUTES.items()) + f" (default {VERIFY_ROUTES[0]})")
     s.set_defaults(func=_cmd_solve)
-    bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects")
-    bt.add_argument("input")
-    bt.add_argument("-o", "--output", default="-")
+    bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects",
+                        description="Solve a JSON-lines file: every input line, blank lines included, gets "
+                                    "exactly one output line, in order.")
+    bt.add_argument("input", help="the JSON-lines file, or - for standard input")
+    bt.add_argument("-o", "--output", default="-", help="output file (default -: standard output)")
     bt.add_argument("--digits", type=positive_int, default=30, help="significant digits of each decimal (default 30)")
-    bt.add_argument("--exact", action="store_true")
-    bt.add_argument("--workers", type=int, default=1, help="processes to spread the lines over (order is kept)")
+    bt.add_argument("--exact", action="store_true", help="add each solution's defining polynomial and "
+                                                          "isolating interval")
+    bt.add_argument("--workers", type=positive_int, default=1, help="processes to spread the lines over "
+                                                                     "(order is kept; default 1)")
     bt.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
     bt.set_defaults(func=_cmd_batch)
@@ -120,10 +231,67 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _say(text: str) -> None:
+    """A line on stderr, even when stderr itself is gone."""
+    try:
+        print(text, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
+
+
+def _drop_stdout() -> None:
+    """Point stdout at /dev/null: what is buffered can no longer be written, and the interpreter's
+    final flush must not raise again (it would print 'Exception ignored ...')."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def _flush_stdout() -> None:
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        raise
+    except OSError as e:
+        raise OSError(e.errno, f"cannot write to standard output: {e.strerror}") from None
+
+
 def main(argv=None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
-    ns = build_parser().parse_args(protect_negatives(argv))
-    return ns.func(ns)
+    """Run the command line on ``argv`` (default ``sys.argv[1:]``); return the exit status.
+
+    >>> main(["solve", "0", "1/2", "0", "1/3", "2/3", "--json"]) == 0      # doctest: +ELLIPSIS
+    {...
+    True
+    """
+    argv = sys.argv[1:] if argv is None else list(argv)
+    try:
+        parser = build_parser()
+        marked_argv, marked = protect_values(argv, parser)
+        try:
+            ns = restore_values(parser.parse_args(marked_argv), marked)
+        except SystemExit as e:              # argparse: --help, --version, or a usage error
+            _flush_stdout()
+            return int(e.code or 0) if not isinstance(e.code, str) else 2
+        code = ns.func(ns)
+        _flush_stdout()
+        return code
+    except KeyboardInterrupt:
+        _say("interrupted")
+        return 130
+    except BrokenPipeError:
+        _drop_stdout()
+        return 141
+    except OSError as e:
+        _drop_stdout()
+        where = f" ({e.filename})" if e.filename else ""
+        _say(f"error: {e.strerror or e}{where}")
+        return 1
+    except Exception as e:                   # P3PError: its exit code; anything else is a bug (4)
+        _say(f"error: {describe(e)}")
+        return exit_code(e)
 
 
 if __name__ == "__main__":

@@ -4,12 +4,17 @@
   (so 0.1 is 1/10), a string as an exact rational ("-3/7", "0.125"); NaN and Infinity
   (which Python's json accepts) are rejected by name.
 * :func:`record` turns one input line into one output object.  It never raises: a bad
-  line gets a specific ``error`` (also for a duplicate key or bytes that are not UTF-8), other
-  input keys are echoed unchanged (a number that no float or int holds exactly, such as 1e400,
-  stays its text: :class:`RawJSON`, written raw by :func:`dumps`), and output keys win over
-  echoed keys of the same name, with the clash reported in ``error``.
+  line gets a specific ``error`` (also for a duplicate key, bytes that are not UTF-8, a blank
+  line, nesting deeper than :data:`MAX_NESTING` levels, NaN or Infinity in an echoed key, which
+  JSON does not allow), other input keys are echoed unchanged (a number that no float or int holds
+  exactly, such as 1e400, stays its text: :class:`RawJSON`, written raw by :func:`dumps`), and
+  output keys win over echoed keys of the same name, with the clash reported in ``error``.
+  Messages come from :func:`p3p_classify.errors.describe` (internal failures say they are bugs).
 * :func:`run` reads a file (or ``-``), spreads the lines over worker processes in
-  order-preserving chunks, shows a progress bar and prints a one-line summary.
+  order-preserving chunks, shows a progress bar and prints a one-line summary.  **Every input
+  line gets exactly one output line, in order** (a blank line too, with ``"error": "blank
+  line"``), so output line k answers input line k; a UTF-8 byte order mark before the first
+  line is skipped; lines end at ``\n`` (a ``\r`` before it is dropped), nowhere else.
 
 >>> record('{"v": 0.1, "id": 7}', ("v",), lambda obj: {"value": str(exact_value(obj["v"], "v"))})
 {'id': 7, 'value': '1/10', 'error': None}
@@ -23,9 +28,13 @@ import sys
 from concurrent.futures import ProcessPoolExecutor
 from decimal import Decimal
 
-from p3p_classify.exact.rationals import InputError, json_number_to_rational, to_rational
+from p3p_classify.errors import InputError, describe
+from p3p_classify.exact.rationals import json_number_to_rational, to_rational
 
-__all__ = ["exact_value", "record", "run", "dumps", "RawJSON"]
+__all__ = ["exact_value", "record", "run", "dumps", "RawJSON", "MAX_NESTING"]
+
+#: Deepest nesting of arrays and objects a line may have (the line itself, an object, is level 1).
+MAX_NESTING = 100
 
 
 class _Number(str):
@@ -84,9 +93,9 @@ def _echo(value):
 
 
 def dumps(obj) -> str:
-    """``json.dumps``, except that :class:`RawJSON` values are written as their text."""
+    """``json.dumps`` (never NaN or Infinity), except that :class:`RawJSON` values are written as their text."""
     if not getattr(obj, "raw", False):
-        return json.dumps(obj)
+        return json.dumps(obj, allow_nan=False)
     return _dump(obj)
 
 
@@ -97,7 +106,7 @@ def _dump(v) -> str:
         return "{" + ", ".join(json.dumps(str(k)) + ": " + _dump(x) for k, x in v.items()) + "}"
     if isinstance(v, list):
         return "[" + ", ".join(_dump(x) for x in v) + "]"
-    return json.dumps(v)
+    return json.dumps(v, allow_nan=False)
 
 
 class _Record(dict):
@@ -128,6 +137,23 @@ def exact_value(value, where: str, nested: bool = False):
     raise InputError(f"{where}: expected a number or a rational string, got {json.dumps(value)}")
 
 
+def _scan(value) -> tuple[int, bool]:
+    """(nesting depth, whether NaN/Infinity occurs) of a parsed value, without recursion."""
+    if not isinstance(value, (dict, list)):
+        return 0, isinstance(value, _NonFinite)
+    deepest, nonfinite, stack = 0, False, [(value, 1)]
+    while stack:
+        v, depth = stack.pop()
+        if isinstance(v, (dict, list)):
+            deepest = max(deepest, depth)
+            if deepest > MAX_NESTING:
+                break
+            stack.extend((x, depth + 1) for x in (v.values() if isinstance(v, dict) else v))
+        elif isinstance(v, _NonFinite):
+            nonfinite = True
+    return deepest, nonfinite
+
+
 def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
     """One line in, one output object out (see the module docstring); ``compute(obj) -> dict``.
 
@@ -135,27 +161,39 @@ def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
     ``on_error``: keys every failed line carries (e.g. an empty pose list).
     """
     failed = dict(on_error or {})
+
+    def fail(message: str) -> dict:
+        return {**failed, "error": message}
+
     if isinstance(line, _Undecodable):
-        return {**failed, "error": f"not UTF-8: {line}"}
+        return fail(f"not UTF-8: {line}")
+    if not line.strip():
+        return fail("blank line")
     try:
         obj = _parse(line)
     except json.JSONDecodeError as e:
-        return {**failed, "error": f"not JSON: {e.msg} at column {e.colno}"}
+        return fail(f"not JSON: {e.msg} at column {e.colno}")
     except _DuplicateKey as e:
-        return {**failed, "error": f"duplicate key {json.dumps(e.args[0])}"}
+        return fail(describe(InputError(f"duplicate key {json.dumps(e.args[0])}")))
     except RecursionError:
-        return {**failed, "error": "not JSON: nested too deeply"}
+        return fail(f"not JSON: nested too deeply (the limit is {MAX_NESTING} levels of arrays and objects)")
     if not isinstance(obj, dict):
         kind = {_Number: "number", _NonFinite: "number", str: "string", list: "array", bool: "boolean"}
-        return {**failed, "error": f"not a JSON object: {kind.get(type(obj), 'null' if obj is None else type(obj).__name__)}"}
-    echoed = {k: _echo(v) for k, v in obj.items() if k not in input_keys}   # echoed unchanged
-    try:
-        out = compute(obj)
-        out["error"] = None
-    except (InputError, ValueError, ArithmeticError) as e:
-        out = {**failed, "error": str(e)}
-    except Exception as e:       # an internal failure on one line must not stop the batch
-        out = {**failed, "error": f"internal error: {type(e).__name__}: {e}"}
+        return fail(f"not a JSON object: {kind.get(type(obj), 'null' if obj is None else type(obj).__name__)}")
+    scans = {k: _scan(v) for k, v in obj.items()}
+    if 1 + max((d for d, _ in scans.values()), default=0) > MAX_NESTING:
+        return fail(f"nested too deeply: the limit is {MAX_NESTING} levels of arrays and objects")
+    not_json = [k for k, (_, nonfinite) in scans.items() if nonfinite and k not in input_keys]
+    echoed = {k: _echo(v) for k, v in obj.items() if k not in input_keys and k not in not_json}
+    if not_json:
+        out = fail(describe(InputError(f"{', '.join(not_json)}: NaN and Infinity are not JSON "
+                                       "(write them as strings); the line is not solved")))
+    else:
+        try:
+            out = compute(obj)
+            out["error"] = None
+        except Exception as e:       # input errors, and internal failures, which must not stop the batch
+            out = fail(describe(e))
     clash = sorted(set(echoed) & (set(out) | set(reserved)))
     merged = {**echoed, **out}
     if clash:
@@ -166,14 +204,28 @@ def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
     return merged
 
 
+INTERNAL = "internal error"          # how describe() starts the message of a bug
+
+
 def _run_chunk(args):
-    """Worker: a chunk of lines -> their output lines (JSON text) and error flags, in order."""
+    """Worker: a chunk of lines -> their output lines (JSON text) and error messages (or None), in order."""
     fn, lines, extra = args
     out = []
     for ln in lines:
         d = fn(ln, *extra)
-        out.append((dumps(d), d.get("error") is not None))
+        try:
+            text = dumps(d)
+        except (TypeError, ValueError, RecursionError) as e:       # a bug: still one line for this input line
+            d = {"error": describe(e)}
+            text = dumps(d)
+        out.append((text, d.get("error")))
     return out
+
+
+def _ignore_interrupt():
+    """Pool workers leave Ctrl-C to the parent, which stops them (no traceback from each worker)."""
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _pool(workers: int, warm):
@@ -184,7 +236,14 @@ def _pool(workers: int, warm):
         context = mp.get_context("fork")
     except ValueError:            # no fork (Windows): workers import the package themselves
         context = None
-    return ProcessPoolExecutor(workers, mp_context=context)
+    return ProcessPoolExecutor(workers, mp_context=context, initializer=_ignore_interrupt)
+
+
+def _stop(pool) -> None:
+    """Stop a pool at once (Ctrl-C): cancel what is queued, end the workers."""
+    for proc in list(getattr(pool, "_processes", {}).values()):   # no public way to end running workers
+        proc.terminate()
+    pool.shutdown(wait=False, cancel_futures=True)
 
 
 def _progress(done: int, total: int, width: int = 30) -> None:
@@ -192,11 +251,20 @@ def _progress(done: int, total: int, width: int = 30) -> None:
     print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} lines", end="", file=sys.stderr, flush=True)
 
 
+BOM = b"\xef\xbb\xbf"
+
+
 def _lines(data: bytes) -> list[str]:
-    """Split on newlines only (str.splitlines would also split inside JSON strings holding
-    U+2028 and friends); each line decoded on its own, so one bad line cannot stop the batch."""
+    """Every line of ``data``, blank ones included (a final newline ends the last line, it does not
+    start another).  Split on newlines only (str.splitlines would also split inside JSON strings
+    holding U+2028 and friends); each line decoded on its own, so one bad line cannot stop the batch."""
+    if data.startswith(BOM):
+        data = data[len(BOM):]
+    pieces = data.split(b"\n")
+    if pieces[-1] == b"":
+        pieces.pop()
     out = []
-    for raw in data.split(b"\n"):
+    for raw in pieces:
         if raw.endswith(b"\r"):
             raw = raw[:-1]
         try:
@@ -206,11 +274,20 @@ def _lines(data: bytes) -> list[str]:
     return out
 
 
+def _close(dst) -> None:
+    if dst is not sys.stdout:
+        try:
+            dst.close()
+        except OSError:
+            pass
+
+
 def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
-    """Apply ``fn(line, *extra)`` to every non-blank line of ``ns.input``; write ``ns.output``.
+    """Apply ``fn(line, *extra)`` to every line of ``ns.input``; write one line each to ``ns.output``.
 
     Exit status 0 when every line was answered (some may carry errors), 1 when the input
-    cannot be read or the output cannot be written.
+    cannot be read or the output cannot be written.  A closed standard output (BrokenPipeError)
+    and Ctrl-C (KeyboardInterrupt, after the workers are stopped) reach the caller.
     """
     try:
         if ns.input == "-":
@@ -218,15 +295,20 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
         else:
             with open(ns.input, "rb") as src:
                 data = src.read()
-        lines = [ln for ln in _lines(data) if ln.strip()]
+    except OSError as e:
+        print(f"error: cannot read {ns.input}: {e.strerror or e}", file=sys.stderr)
+        return 1
+    lines = _lines(data)
+    del data
+    try:
         dst = sys.stdout if ns.output == "-" else open(ns.output, "w", encoding="utf-8")
     except OSError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: cannot write {ns.output}: {e.strerror or e}", file=sys.stderr)
         return 1
-    workers = max(1, getattr(ns, "workers", 1))
+    workers = getattr(ns, "workers", 1)
     progress = getattr(ns, "progress", "auto")
     show = progress == "always" or (progress == "auto" and sys.stderr.isatty())
-    total, errors, done = len(lines), 0, 0
+    total, errors, internal, done = len(lines), 0, 0, 0
     # lines travel to the workers in chunks and come back as finished JSON text, so the
     # parent only writes; chunks are small enough to balance the load and feed the progress bar
     size = max(1, min(64, total // (8 * workers) or 1))
@@ -241,21 +323,37 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
         results = map(_run_chunk, jobs)
     try:
         for chunk in results:
-            for text, bad in chunk:
-                errors += bad
+            for text, error in chunk:
+                if error is not None:
+                    errors += 1
+                    internal += error.startswith(INTERNAL)
                 dst.write(text + "\n")
             done += len(chunk)
             if show:
                 _progress(done, total)
-    except OSError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+        if dst is not sys.stdout:
+            dst.close()                   # the final flush: a full disk shows here
+    except BaseException as e:
+        if pool:
+            _stop(pool)
+            pool = None
+        if show:
+            print(file=sys.stderr)
+        if isinstance(e, OSError) and not isinstance(e, BrokenPipeError):
+            _close(dst)
+            if dst is sys.stdout:
+                raise OSError(e.errno, f"cannot write to standard output: {e.strerror}") from None
+            print(f"error: cannot write {ns.output}: {e.strerror or e}", file=sys.stderr)
+            return 1
+        _close(dst)                       # Ctrl-C: keep the lines written so far
+        if isinstance(e, KeyboardInterrupt):
+            print(f"{label}: interrupted after {done} of {total} lines", file=sys.stderr)
+        raise
     finally:
         if pool:
             pool.shutdown()
     if show:
         print(file=sys.stderr)
-    if dst is not sys.stdout:
-        dst.close()
-    print(f"{label}: {total} lines, {total - errors} solved, {errors} with errors", file=sys.stderr)
+    bugs = f" ({internal} internal: a bug, please report)" if internal else ""
+    print(f"{label}: {total} lines, {total - errors} solved, {errors} with errors{bugs}", file=sys.stderr)
     return 0
