@@ -101,8 +101,7 @@ def _realizable_line(rep: dict) -> str:
     if rep.get("realizable"):
         text = "yes, some real scene has these parameters"
     else:
-        text = "no real scene has these parameters: " + "; ".join(
-            f"not ({REALIZABILITY.get(k, k)})" for k in failed)
+        text = "no real scene has these parameters; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in failed)
     if "has_physical_solution" in rep:
         text += "; " + ("has" if rep["has_physical_solution"] else "no") + " physical solution"
     return text
@@ -157,9 +156,9 @@ def _cmd_solve(ns) -> int:
     res = solve(*params, verify=ns.verify or False)
     d = result_to_dict(res, ns.digits, ns.exact)
     if ns.json:
-        print(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
+        _flush_stdout(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
     else:
-        print(solve_text(d, [v.strip() for v in params], ns.verify))
+        _flush_stdout(solve_text(d, [v.strip() for v in params], ns.verify))
     return 0
 
 
@@ -174,15 +173,14 @@ def _cmd_batch(ns) -> int:
 def _cmd_derive(ns) -> int:
     from p3p_classify.derive.checks import check_names, run_checks
     if ns.list:
-        for name, doc in check_names():
-            print(f"{name:28s} {doc}")
+        _flush_stdout("\n".join(f"{name:28s} {doc}" for name, doc in check_names()))
         return 0
     only = [n for n in ns.only.split(",") if n.strip()] if ns.only else None
     try:
         ok, summary = run_checks(verbose=ns.verbose, only=only)
     except KeyError as e:
         raise InputError(e.args[0]) from None
-    print(summary)
+    _flush_stdout(summary)
     return 0 if ok else 1
 
 
@@ -250,9 +248,13 @@ def _drop_stdout() -> None:
         pass
 
 
-def _flush_stdout() -> None:
+def _flush_stdout(text: str | None = None) -> None:
+    """Write ``text`` (a line) to stdout, or flush it; a write error says it was stdout."""
     try:
-        sys.stdout.flush()
+        if text is None:
+            sys.stdout.flush()
+        else:
+            print(text)
     except BrokenPipeError:
         raise
     except OSError as e:

@@ -58,9 +58,9 @@ def _optional_value(options: dict, tok: str):
 def protect_values(argv, parser: argparse.ArgumentParser):
     """``argv`` with values that look like options marked for argparse, and the marks made.
 
-    A token ``-X...`` (one dash) that is not an option of the subcommand it follows, and does
-    not start with one of its short options (``-n5``, ``-o-1.jsonl``), is a value: a space in front
-    makes argparse read it as one.  An option whose value is optional and restricted to choices
+    A token ``-X...`` (one dash; ``-5`` or longer than two characters) that does not start with a
+    short option of the subcommand it follows (``-n5``, ``-o-1.jsonl``) is a value: a space in
+    front makes argparse read it as one.  An option whose value is optional and restricted to choices
     (``--verify [ROUTE]``) takes the next token only when it is one of them, so
     ``solve --verify 1 2 3 4 5`` keeps its five numbers.
     """
@@ -76,7 +76,7 @@ def protect_values(argv, parser: argparse.ArgumentParser):
         if optional is not None and (i + 1 >= len(argv) or argv[i + 1] not in optional.choices):
             out.append(f"{tok}={optional.const}")
             continue
-        if len(tok) > 1 and tok[0] == "-" and tok[1] != "-" and tok not in options \
+        if len(tok) > 1 and tok[0] == "-" and tok[1] != "-" and (len(tok) > 2 or not tok[1].isalpha()) \
                 and tok[:2] not in options and tok.split("=", 1)[0] not in options:
             marked[" " + tok] = tok
             out.append(" " + tok)
