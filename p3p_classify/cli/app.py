@@ -90,9 +90,9 @@ def _curve_lines(curves) -> list[str]:
     for c in curves:
         if isinstance(c, dict):          # {"equation": ..., "physical": bool}
             where = "meets the physical region" if c.get("physical") else "no physical point"
-            out.append(f"{c['equation']} = 0, {where}")
+            out.append(f"{c['equation']} = 0, a curve of solutions: {where}")
         else:                            # the equation alone (before physical curves were reported)
-            out.append(f"{c} = 0")
+            out.append(f"{c} = 0, a curve of solutions")
     return out
 
 
@@ -132,7 +132,7 @@ def solve_text(d: dict, shown: list, verified: str | None = None) -> str:
             lines.append(f"      {k} is the root of {_poly_text(form['polynomial'])} "
                          f"in [{form['interval'][0]}, {form['interval'][1]}]")
     for i, text in enumerate(_curve_lines(d["curves"]) if d["infinite"] else []):
-        lines.append(("curve           " if i == 0 else " " * 16) + "curve of solutions " + text)
+        lines.append(("curve           " if i == 0 else " " * 16) + text)
     lines.append("realizable      " + _realizable_line(d["realizable"]))
     for row in d["table1"]:
         head = f"table 1         {row['set']} (C{row['component']}): "

@@ -135,7 +135,7 @@ def test_batch_every_kind_of_bad_line_gets_its_error_and_order_is_kept():
     big = "1" * 5000
     lines = [
         good % 0,
-        '{"p": %s, "q": 1, "r": 1, "a": 1, "b": 2, "id": 1}' % big,     # 5000-digit JSON number: crashed the batch
+        '{"p": %s, "q": 1, "r": 1, "a": 1, "b": 2, "id": 1}' % big,     # 5000-digit JSON number: crashed; now refused
         '{"p": 1, "q": 1, "r": 1, "a": 1, "b": 1, "id": %s}' % big,     # ... also as an echoed key
         '{"p": 1, "p": 2, "q": 1, "r": 1, "a": 1, "b": 1}',              # duplicate key
         '42',
@@ -158,7 +158,7 @@ def test_batch_every_kind_of_bad_line_gets_its_error_and_order_is_kept():
         rows = [json.loads(ln, parse_int=lambda t: int(t) if len(t) < 100 else t) for ln in out.stdout.decode().splitlines()]
         assert len(rows) == 14
         assert [r.get("id") for r in (rows[0], rows[11], rows[13])] == [0, 11, 13]
-        assert rows[1]["error"] is None and rows[1]["id"] == 1
+        assert "too many digits" in rows[1]["error"] and rows[1]["id"] == 1
         assert rows[2]["error"] is None
         assert out.stdout.decode().splitlines()[2].startswith('{"id": ' + big)
         assert "duplicate key" in rows[3]["error"]
@@ -213,7 +213,7 @@ def test_solve_digits_are_correct_to_n_significant_digits():
 def test_solve_text_output_for_a_curve_and_a_bound():
     out = run("solve", "-1", "1", "1", "1", "1")
     assert out.returncode == 0
-    assert "INFINITE" in out.stdout and "no bound" in out.stdout and "<= None" not in out.stdout
+    assert "x - y - 1 = 0, a curve of solutions" in out.stdout and "no bound" in out.stdout and "None" not in out.stdout
 
 
 def test_solve_json_has_every_batch_field():

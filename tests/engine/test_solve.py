@@ -241,8 +241,8 @@ def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
 
 
 @pytest.mark.parametrize("text, value", [
-    ("1" * 5000 + "/7", fmpq(int("1" * 4000) * 10 ** 1000 + int("1" * 1000), 7)),
-    ("1e100000", fmpq(10) ** 100000),
+    ("1" * 1000 + "/7", fmpq(int("1" * 500) * 10 ** 500 + int("1" * 500), 7)),     # the 1000-digit limit
+    ("1e999", fmpq(10) ** 999),
     (" -.5e1 ", fmpq(-5)),
 ])
 def test_long_and_exponent_texts_are_read_exactly(text, value):
