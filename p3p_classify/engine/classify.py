@@ -95,6 +95,8 @@ def _decide(zero: frozenset) -> tuple:
 
 @dataclass
 class Classification:
+    """Which triangular sets apply at ``params``: ``sets``, their ``components``, the ``vanishing`` conditions."""
+
     params: tuple                       # (p, q, r, a, b) as fmpq
     values: Mapping                     # every named condition -> exact value
     sets: list[str] = field(default_factory=list)

@@ -1,0 +1,51 @@
+"""Exact input: the documented size limit (1000 digits in numerator and denominator, as written)."""
+from decimal import Decimal
+from fractions import Fraction
+
+import pytest
+from flint import fmpq
+
+from p3p_classify.errors import InputError
+from p3p_classify.exact.rationals import MAX_DIGITS, to_rational
+from tests.conftest import run_cli
+
+
+@pytest.mark.parametrize("text, value", [
+    ("1e-999", fmpq(1, 10 ** 999)), ("9" * 1000, fmpq(10 ** 1000 - 1)), ("-" + "7" * 1000 + "/" + "3" * 1000,
+                                                                            fmpq(-int("7" * 1000), int("3" * 1000))),
+    ("0.5" + "0" * 990, fmpq(1, 2)), ("1.25e2", fmpq(125)), (".5", fmpq(1, 2)), ("5.", fmpq(5)), ("+3/-7", fmpq(-3, 7)),
+    ("0e-999999", fmpq(0)), ("  -1/3 ", fmpq(-1, 3)), ("1E+3", fmpq(1000)),
+])
+def test_within_the_limit_is_read_exactly(text, value):
+    assert to_rational(text) == value
+
+
+@pytest.mark.parametrize("bad, words", [
+    ("1e-1000", "denominator of '1e-1000' has 1001 digits"),        # 10^1000
+    ("1" * 1001, "numerator"), ("1/" + "1" * 1001, "denominator"),
+    ("1e-100000", "exponent too large"),                               # ran past 600 s in solve
+    ("1e100000000000000000000", "exponent too large"),
+    ("1" * 10 ** 6, "longer than any number"),                         # parsed quadratically (26.6 s)
+    (" " * 10 ** 6 + "1" * 10 ** 6, "longer than any number"),
+    ("1" * 5000 + "/7", "longer than any number"),
+])
+def test_beyond_the_limit_is_refused_with_a_specific_error(bad, words):
+    with pytest.raises(InputError, match=words.replace("(", r"\(").replace(")", r"\)")) as e:
+        to_rational(bad, "p")
+    assert len(str(e.value)) < 400 and str(MAX_DIGITS) in str(e.value)
+
+
+def test_the_limit_holds_for_every_input_type():
+    big = 10 ** MAX_DIGITS
+    for value in (big, -big, Fraction(1, big), fmpq(1, big), Decimal("1e-1000"), Decimal(big)):
+        with pytest.raises(InputError, match="too many digits|exponent too large"):
+            to_rational(value, "p")
+    for value in (big - 1, Fraction(1, big - 1), fmpq(big - 1, 7), 5e-324, 1.7976931348623157e308, Decimal("1e-999")):
+        assert to_rational(value) == fmpq(*Fraction(value).as_integer_ratio()) if not isinstance(value, fmpq) else value
+
+
+def test_cli_refuses_huge_exponents_at_once():
+    out = run_cli("solve", "1e-100000", "2e-100000", "3e-100000", "6/5", "3/4", timeout=60)
+    assert out.returncode == 2 and "exponent too large" in out.stderr and "Traceback" not in out.stderr
+    out = run_cli("batch", "-", stdin='{"p": %s, "q": 1, "r": 1, "a": 1, "b": 1}\n' % ("1" * 10 ** 6), timeout=60)
+    assert out.returncode == 0 and "too many digits" in out.stdout
