@@ -70,7 +70,7 @@ def test_every_public_name_has_a_docstring():
 def test_entry_points_have_doctest_examples():
     doc = p3p_classify.__doc__
     for name in ENTRY_POINTS:
-        assert f">>> from p3p_classify import" in doc and any(
+        assert ">>> from p3p_classify import" in doc and any(
             line.lstrip(">. ").startswith(("res = " + name, name + "(", "s = " + name, "pose = " + name, "classify("))
             or f"{name}(" in line for line in doc.splitlines() if line.startswith((">>>", "..."))), name
 

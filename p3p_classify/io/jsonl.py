@@ -240,10 +240,9 @@ def _pool(workers: int, warm):
 
 
 def _stop(pool) -> None:
-    """Stop a pool at once (Ctrl-C): cancel what is queued, end the workers."""
-    for proc in list(getattr(pool, "_processes", {}).values()):   # no public way to end running workers
-        proc.terminate()
-    pool.shutdown(wait=False, cancel_futures=True)
+    """Stop a pool on Ctrl-C: cancel the queued chunks and let each worker finish the one it is on
+    (workers ignore SIGINT; a killed worker can leave the executor's threads waiting forever)."""
+    pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _progress(done: int, total: int, width: int = 30) -> None:
