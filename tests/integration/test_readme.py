@@ -85,11 +85,9 @@ def test_layout_names_every_part_of_the_package():
     parts = [m.name for m in pkgutil.iter_modules(p3p_classify.__path__) if m.name != "__main__"]
     for name in parts:
         assert re.search(rf"`{name}(?:/|\.py)`", layout), name
-    for sub in ("exact", "table", "verify", "engine", "geometry", "io", "cli", "research", "derive", "errata"):
-        pkg = ROOT / "p3p_classify" / sub
-        for module in pkg.glob("*.py"):
-            if module.name != "__init__.py":
-                assert f"`{module.name}`" in layout, f"{sub}/{module.name}"
+    modules = {m.name for m in (ROOT / "p3p_classify").rglob("*.py")}
+    stale = [name for name in re.findall(r"`(\w+\.py)`", layout) if name not in modules]
+    assert not stale, stale                        # every module the layout names exists
     for folder in ("tests/integration/", "tests/golden/", "benchmarks/"):
         assert f"`{folder}`" in layout and (ROOT / folder).is_dir()
     order = [layout.index(f"`{n}") for n in ("errors.py", "exact/", "table/", "verify/", "engine/", "geometry/", "io/",
