@@ -20,7 +20,8 @@ from p3p_classify.cli import maps as cli_maps
 from p3p_classify.cli.args import positive_int, protect_values, restore_values
 from p3p_classify.errors import InputError, describe, exit_code
 from p3p_classify.exact.rationals import to_rational
-from p3p_classify.io.jsonl import exact_value, record, run
+from p3p_classify.io.jsonl import exact_value, record
+from p3p_classify.io.runner import add_stream_arguments, run
 from p3p_classify.io.report import result_to_dict
 from p3p_classify.io.words import REALIZABILITY, ROUTES, condition_phrase
 
@@ -217,6 +218,7 @@ def build_parser() -> argparse.ArgumentParser:
                                                                      "(order is kept; default 1)")
     bt.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
+    add_stream_arguments(bt)            # --scheduler, --resume
     bt.set_defaults(func=_cmd_batch)
     d = sub.add_parser("derive", help="re-derive and check the decomposition table (exact proofs)")
     dmode = d.add_mutually_exclusive_group(required=True)

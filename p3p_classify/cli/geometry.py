@@ -12,7 +12,8 @@ import random
 import sys
 
 from p3p_classify.cli.args import positive_int
-from p3p_classify.io.jsonl import exact_value, record, run
+from p3p_classify.io.jsonl import exact_value, record
+from p3p_classify.io.runner import add_stream_arguments, run
 from p3p_classify.exact.rationals import InputError, to_rational
 from p3p_classify.geometry.generator import KINDS
 
@@ -171,6 +172,7 @@ def add_commands(sub) -> None:
     pb.add_argument("--workers", type=positive_int, default=1, help="processes to spread the lines over (order is kept)")
     pb.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
+    add_stream_arguments(pb)            # --scheduler, --resume
     pb.set_defaults(func=cmd_pose_batch)
     g = sub.add_parser("generate", help="write exact rational scenes with ground truth",
                        formatter_class=argparse.RawDescriptionHelpFormatter, epilog=KIND_HELP)

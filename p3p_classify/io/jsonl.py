@@ -10,11 +10,11 @@
   exactly, such as 1e400, stays its text: :class:`RawJSON`, written raw by :func:`dumps`), and
   output keys win over echoed keys of the same name, with the clash reported in ``error``.
   Messages come from :func:`p3p_classify.errors.describe` (internal failures say they are bugs).
-* :func:`run` reads a file (or ``-``), spreads the lines over worker processes in
-  order-preserving chunks, shows a progress bar and prints a one-line summary.  **Every input
-  line gets exactly one output line, in order** (a blank line too, with ``"error": "blank
-  line"``), so output line k answers input line k; a UTF-8 byte order mark before the first
-  line is skipped; lines end at ``\n`` (a ``\r`` before it is dropped), nowhere else.
+* :func:`decode_line` and :func:`_lines` split and decode input bytes.  **Every input line gets
+  exactly one output line, in order** (a blank line too, with ``"error": "blank line"``), so
+  output line k answers input line k; a UTF-8 byte order mark before the first line is skipped;
+  lines end at ``\n`` (a ``\r`` before it is dropped), nowhere else.  The streaming runner that
+  reads files and writes the output is :mod:`p3p_classify.io.runner`.
 
 >>> record('{"v": 0.1, "id": 7}', ("v",), lambda obj: {"value": str(exact_value(obj["v"], "v"))})
 {'id': 7, 'value': '1/10', 'error': None}
@@ -24,14 +24,12 @@
 from __future__ import annotations
 
 import json
-import sys
-from concurrent.futures import ProcessPoolExecutor
 from decimal import Decimal
 
 from p3p_classify.errors import InputError, describe
 from p3p_classify.exact.rationals import json_number_to_rational, to_rational
 
-__all__ = ["exact_value", "record", "run", "dumps", "RawJSON", "MAX_NESTING"]
+__all__ = ["exact_value", "record", "decode_line", "dumps", "RawJSON", "MAX_NESTING"]
 
 #: Deepest nesting of arrays and objects a line may have (the line itself, an object, is level 1).
 MAX_NESTING = 100
@@ -207,49 +205,6 @@ def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
 INTERNAL = "internal error"          # how describe() starts the message of a bug
 
 
-def _run_chunk(args):
-    """Worker: a chunk of lines -> their output lines (JSON text) and error messages (or None), in order."""
-    fn, lines, extra = args
-    out = []
-    for ln in lines:
-        d = fn(ln, *extra)
-        try:
-            text = dumps(d)
-        except (TypeError, ValueError, RecursionError) as e:       # a bug: still one line for this input line
-            d = {"error": describe(e)}
-            text = dumps(d)
-        out.append((text, d.get("error")))
-    return out
-
-
-def _ignore_interrupt():
-    """Pool workers leave Ctrl-C to the parent, which stops them (no traceback from each worker)."""
-    import signal
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _pool(workers: int, warm):
-    """A process pool whose workers fork from this (warm) process when the platform allows."""
-    import multiprocessing as mp
-    warm()                        # compile and cache now, so forked workers start warm
-    try:
-        context = mp.get_context("fork")
-    except ValueError:            # no fork (Windows): workers import the package themselves
-        context = None
-    return ProcessPoolExecutor(workers, mp_context=context, initializer=_ignore_interrupt)
-
-
-def _stop(pool) -> None:
-    """Stop a pool on Ctrl-C: cancel the queued chunks and let each worker finish the one it is on
-    (workers ignore SIGINT; a killed worker can leave the executor's threads waiting forever)."""
-    pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _progress(done: int, total: int, width: int = 30) -> None:
-    filled = width * done // max(total, 1)
-    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} lines", end="", file=sys.stderr, flush=True)
-
-
 BOM = b"\xef\xbb\xbf"
 
 
@@ -262,97 +217,13 @@ def _lines(data: bytes) -> list[str]:
     pieces = data.split(b"\n")
     if pieces[-1] == b"":
         pieces.pop()
-    out = []
-    for raw in pieces:
-        if raw.endswith(b"\r"):
-            raw = raw[:-1]
-        try:
-            out.append(raw.decode("utf-8"))
-        except UnicodeDecodeError as e:
-            out.append(_Undecodable(f"invalid byte {raw[e.start:e.start + 1]!r} at column {e.start + 1}"))
-    return out
+    return [decode_line(raw[:-1] if raw.endswith(b"\r") else raw) for raw in pieces]
 
 
-def _close(dst) -> None:
-    if dst is not sys.stdout:
-        try:
-            dst.close()
-        except OSError:
-            pass
-
-
-def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
-    """Apply ``fn(line, *extra)`` to every line of ``ns.input``; write one line each to ``ns.output``.
-
-    Exit status 0 when every line was answered (some may carry errors), 1 when the input
-    cannot be read or the output cannot be written.  A closed standard output (BrokenPipeError)
-    and Ctrl-C (KeyboardInterrupt, after the workers are stopped) reach the caller.
-    """
+def decode_line(raw: bytes) -> str:
+    """One line's bytes (without its line end) as text; bytes that are not UTF-8 give the line
+    :func:`record` answers with ``not UTF-8`` and the decoder's message."""
     try:
-        if ns.input == "-":
-            data = sys.stdin.buffer.read()
-        else:
-            with open(ns.input, "rb") as src:
-                data = src.read()
-    except OSError as e:
-        print(f"error: cannot read {ns.input}: {e.strerror or e}", file=sys.stderr)
-        return 1
-    lines = _lines(data)
-    del data
-    try:
-        dst = sys.stdout if ns.output == "-" else open(ns.output, "w", encoding="utf-8")
-    except OSError as e:
-        print(f"error: cannot write {ns.output}: {e.strerror or e}", file=sys.stderr)
-        return 1
-    workers = getattr(ns, "workers", 1)
-    progress = getattr(ns, "progress", "auto")
-    show = progress == "always" or (progress == "auto" and sys.stderr.isatty())
-    total, errors, internal, done = len(lines), 0, 0, 0
-    # lines travel to the workers in chunks and come back as finished JSON text, so the
-    # parent only writes; chunks are small enough to balance the load and feed the progress bar
-    size = max(1, min(64, total // (8 * workers) or 1))
-    jobs = [(fn, lines[i:i + size], extra) for i in range(0, total, size)]
-    pool = _pool(workers - 1, warm) if workers > 1 and len(jobs) > 1 else None
-    if pool:
-        # this process is one of the K workers: it takes every K-th chunk itself and
-        # collects the others, in order, from the K - 1 pool processes
-        futures = {i: pool.submit(_run_chunk, job) for i, job in enumerate(jobs) if i % workers}
-        results = (futures[i].result() if i in futures else _run_chunk(job) for i, job in enumerate(jobs))
-    else:
-        results = map(_run_chunk, jobs)
-    try:
-        for chunk in results:
-            for text, error in chunk:
-                if error is not None:
-                    errors += 1
-                    internal += error.startswith(INTERNAL)
-                dst.write(text + "\n")
-            done += len(chunk)
-            if show:
-                _progress(done, total)
-        if dst is not sys.stdout:
-            dst.close()                   # the final flush: a full disk shows here
-    except BaseException as e:
-        if pool:
-            _stop(pool)
-            pool = None
-        if show:
-            print(file=sys.stderr)
-        if isinstance(e, OSError) and not isinstance(e, BrokenPipeError):
-            _close(dst)
-            if dst is sys.stdout:
-                raise OSError(e.errno, f"cannot write to standard output: {e.strerror}") from None
-            print(f"error: cannot write {ns.output}: {e.strerror or e}", file=sys.stderr)
-            return 1
-        _close(dst)                       # Ctrl-C: keep the lines written so far
-        if isinstance(e, KeyboardInterrupt):
-            print(f"{label}: interrupted after {done} of {total} lines", file=sys.stderr)
-        raise
-    finally:
-        if pool:
-            pool.shutdown()
-    if show:
-        print(file=sys.stderr)
-    bugs = f" ({internal} internal: a bug, please report)" if internal else ""
-    print(f"{label}: {total} lines, {total - errors} solved, {errors} with errors{bugs}", file=sys.stderr)
-    return 0
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        return _Undecodable(f"invalid byte {raw[e.start:e.start + 1]!r} at column {e.start + 1}")

@@ -92,7 +92,7 @@ def test_messages_are_capped_and_internal_failures_marked():
 
 def test_batch_counts_internal_errors_in_its_summary(tmp_path, capsys):
     from types import SimpleNamespace
-    from p3p_classify.io.jsonl import run
+    from p3p_classify.io.runner import run
     src = tmp_path / "in.jsonl"
     src.write_text('{"v": 1}\n{"v": 2}\n')
 
