@@ -35,6 +35,7 @@ commands that are not line runners; :func:`add_scheduler_argument` adds ``--sche
 """
 from __future__ import annotations
 
+import logging
 import os
 import signal
 import stat
@@ -165,7 +166,7 @@ class _Dask:
             # a chunk whose worker dies is retried once, then given up (the issue's rule)
             dask.config.set({"distributed.scheduler.allowed-failures": 1})
             self.cluster = LocalCluster(n_workers=k, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs="error")
+                                        dashboard_address=None, silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
         else:
             try:

@@ -25,7 +25,8 @@ def _echo_line(line: str, tag: str = "") -> dict:
 def _ns(tmp_path, text: str, **options):
     src = tmp_path / "in.txt"
     src.write_text(text)
-    return SimpleNamespace(**{"input": str(src), "output": str(tmp_path / "out.jsonl"), "workers": 1, "progress": "never", **options})
+    settings = {"input": str(src), "output": str(tmp_path / "out.jsonl"), "workers": 1, "progress": "never"}
+    return SimpleNamespace(**{**settings, **options})
 
 
 def _rows(path):
