@@ -257,10 +257,11 @@ def ordered_map(fn, items, scheduler: str | None = None, workers: int = 1, warm=
 # ---- the line runner -----------------------------------------------------------------------------
 
 def _run_chunk(job):
-    """Worker: ``(fn, extra, start, lines)`` -> the chunk's output lines (JSON text) and their error
-    messages (or None), in order."""
+    """Worker: ``(fn, extra, start, lines)`` -> (the chunk's output lines as one text, ``\n`` after
+    each; the error messages of its failed lines).  One string and a short list travel back, not
+    an object per line."""
     fn, extra, _start, lines = job
-    out = []
+    texts, errors = [], []
     for ln in lines:
         d = fn(ln, *extra)
         try:
@@ -268,8 +269,11 @@ def _run_chunk(job):
         except (TypeError, ValueError, RecursionError) as e:       # a bug: still one line for this input line
             d = {"error": describe(e)}
             text = dumps(d)
-        out.append((text, d.get("error")))
-    return out
+        texts.append(text)
+        if d.get("error") is not None:
+            errors.append(d["error"])
+    texts.append("")
+    return "\n".join(texts), errors
 
 
 def _dead_chunk(job, error):
@@ -277,7 +281,7 @@ def _dead_chunk(job, error):
     _fn, _extra, start, lines = job
     message = describe(InternalError(f"the worker process died on lines {start + 1}-{start + len(lines)} "
                                      f"twice (it was retried once): {type(error).__name__}"))
-    return [(dumps({"error": message}), message)] * len(lines)
+    return (dumps({"error": message}) + "\n") * len(lines), [message] * len(lines)
 
 
 def _input_lines(src):
@@ -361,8 +365,8 @@ def _resume(path: str, lines, fn, extra) -> int:
         if line is None:
             raise ResumeMismatch(f"--resume: {path} has {n} lines but the input only {i}: not its output")
         if i in (0, n - 1):
-            (text, _error), = _run_chunk((fn, extra, i, [line]))
-            if (text + "\n").encode("utf-8") != (first if i == 0 else last):
+            text, _errors = _run_chunk((fn, extra, i, [line]))
+            if text.encode("utf-8") != (first if i == 0 else last):
                 raise ResumeMismatch(f"--resume: line {i + 1} of {path} is not what this input and these options "
                                      "give: a different input or different options; the file is left as it is")
     os.truncate(path, size)
@@ -426,13 +430,12 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
             return 1
         where = backend(getattr(ns, "scheduler", None), getattr(ns, "workers", 1), warm)
         done = skipped
-        for chunk in _stream(where, _run_chunk, _chunks(lines, where.chunk, fn, extra, skipped), _dead_chunk):
-            for _text, error in chunk:
-                if error is not None:
-                    errors += 1
-                    internal += error.startswith(INTERNAL)
-            dst.write("".join(text + "\n" for text, _error in chunk))      # whole lines, one write per chunk
-            done += len(chunk)
+        jobs = _chunks(lines, where.chunk, fn, extra, skipped)
+        for text, failed in _stream(where, _run_chunk, jobs, _dead_chunk):
+            dst.write(text)                   # whole lines, one write per chunk
+            done += text.count("\n")
+            errors += len(failed)
+            internal += sum(e.startswith(INTERNAL) for e in failed)
             if show:
                 _progress(done, total)
         if dst is not sys.stdout:
