@@ -103,7 +103,7 @@ def _realizable_line(rep: dict) -> str:
     else:
         text = "no real scene has these parameters; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in failed)
     if "has_physical_solution" in rep:
-        text += "; " + ("has" if rep["has_physical_solution"] else "no") + " physical solution"
+        text += "; " + ("a physical solution exists" if rep["has_physical_solution"] else "no physical solution")
     return text
 
 

@@ -187,3 +187,23 @@ def test_ctrl_c_stops_the_batch_quietly(tmp_path, workers):
 def test_stdin_dash_is_read():
     out = run_cli("batch", "-", stdin='{"p":0,"q":"1/2","r":0,"a":"1/3","b":"2/3"}\n')
     assert out.returncode == 0 and json.loads(out.stdout)["solutions"][0]["x"] == "4"
+
+
+def test_text_mode_reads_both_record_shapes():
+    """The engine's record changes shape ("curves" become objects, "realizable" a short dict without
+    the seed's I0): the text report reads the old and the new one."""
+    from p3p_classify import solve
+    from p3p_classify.cli.app import solve_text
+    from p3p_classify.io.report import result_to_dict
+    d = result_to_dict(solve(-1, -1, -1, 1, 1))
+    shown = ["-1", "-1", "-1", "1", "1"]
+    new = {**d, "curves": [{"equation": "x + y + 1", "physical": False}],
+           "realizable": {"realizable": True, "angle_conditions": True, "has_physical_solution": True, "failed": []}}
+    text = solve_text(new, shown)
+    assert "x + y + 1 = 0, a curve of solutions: no physical point" in text
+    assert "realizable      yes, some real scene has these parameters; a physical solution exists" in text
+    old = {**d, "curves": ["x + y + 1"], "realizable": {**d["realizable"], "failed": ["seed_I0_nonzero"]}}
+    text = solve_text(old, shown)
+    assert "x + y + 1 = 0, a curve of solutions" in text and "seed" not in text.split("realizable")[1].split("\n")[0]
+    bad = {**new, "realizable": {"realizable": False, "failed": ["triangle_inequalities", "some_new_condition"]}}
+    assert "it fails: the sides sqrt(a), sqrt(b), 1 form a triangle; some_new_condition" in solve_text(bad, shown)
