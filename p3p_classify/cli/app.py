@@ -15,6 +15,7 @@ from functools import lru_cache
 
 from p3p_classify import __version__
 from p3p_classify.cli import geometry as cli_geometry
+from p3p_classify.cli import groundtruth as cli_groundtruth
 from p3p_classify.cli import maps as cli_maps
 from p3p_classify.cli.args import positive_int, protect_values, restore_values
 from p3p_classify.errors import InputError, describe, exit_code
@@ -225,6 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("-v", "--verbose", action="store_true", help="print every check, its time and its proof")
     d.set_defaults(func=_cmd_derive)
     cli_geometry.add_commands(sub)      # pose-batch, generate
+    cli_groundtruth.add_commands(sub)   # dataset, evaluate
     cli_maps.add_commands(sub)          # map
     return ap
 

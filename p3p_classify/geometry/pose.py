@@ -25,6 +25,7 @@ from functools import cmp_to_key
 
 from flint import acb, arb, fmpq, fmpq_poly
 
+from p3p_classify.errors import InternalError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
                         primitive, rational_digits, select_root)
@@ -71,10 +72,16 @@ class Pose:
     solution: object              # the Point (x, y) of ES
     multiplicity: int | None = None
 
-    def as_dict(self, digits: int = 30) -> dict:
-        return {"R": [[_decimal(v, digits) for v in row] for row in self.R],
-                "t": [_decimal(v, digits) for v in self.t],
-                "depths": [_decimal(v, digits) for v in self.depths[:3]],
+    def as_dict(self, digits: int = 30, rationals: bool = False) -> dict:
+        """R, t, depths (A, B, C) as decimals of ``digits`` significant digits, multiplicity, exact.
+
+        ``rationals``: exact entries as exact rationals "n/d" instead (``pose-batch --exact``, datasets).
+        """
+        text = (lambda v: str(v) if isinstance(v, fmpq) else _decimal(v, digits)) if rationals else \
+            (lambda v: _decimal(v, digits))
+        return {"R": [[text(v) for v in row] for row in self.R],
+                "t": [text(v) for v in self.t],
+                "depths": [text(v) for v in self.depths[:3]],
                 "multiplicity": self.multiplicity, "exact": self.exact}
 
     def numpy(self):
@@ -256,7 +263,7 @@ def _squared_depth(s: Scene, pose: Pose, k: int) -> AlgebraicNumber:
         dense[j] = v
     poly = fmpq_poly(dense)
     if poly == 0:
-        raise ArithmeticError("could not eliminate a squared depth")
+        raise InternalError("could not eliminate a squared depth (the resultant vanished)")
 
     def enclosure(prec):
         with precision(prec):
