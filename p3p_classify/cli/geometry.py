@@ -45,8 +45,7 @@ def write_text(path: str, chunks) -> int:
             dst.close()
         return 0
     except BrokenPipeError:
-        _silence_stdout()
-        return 1
+        raise                   # cli.app.main ends quietly with 141, as for every command
     except OSError as e:
         print(f"error: {e.strerror or e}: {path if path != '-' else 'stdout'}", file=sys.stderr)
         if dst is sys.stdout:
