@@ -1,4 +1,4 @@
-"""Command line: ``p3p-classify solve | batch | derive | pose-batch | generate | map``.
+"""Command line of p3p_classify: ``p3p-classify COMMAND ...`` (``p3p-classify COMMAND --help`` for each).
 
 Thin clients of the library.  Exit status: 0 done; 1 a failed check (``derive --check``) or a
 file that cannot be read or written; 2 bad input or arguments; 3 a precision limit; 4 an

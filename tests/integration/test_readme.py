@@ -98,3 +98,11 @@ def test_layout_names_every_part_of_the_package():
 @pytest.mark.parametrize("word", ["physical", "seed", "coplanar rays", "glossary.md"])
 def test_the_readme_defines_or_links_its_words(word):
     assert word in TEXT
+
+
+def test_every_subcommand_is_named():
+    from p3p_classify.cli.app import build_parser
+    section = TEXT[TEXT.index("## The command line"):TEXT.index("## The decomposition")]
+    action = next(a for a in build_parser()._actions if a.dest == "command")
+    for name in action.choices:
+        assert f"`{name}`" in section, name
