@@ -11,6 +11,7 @@ import sys
 
 from p3p_classify.cli.args import positive_int
 from p3p_classify.errors import P3PError, exit_code
+from p3p_classify.io.runner import add_scheduler_argument, scheduler_map
 
 __all__ = ["add_commands", "cmd_dataset", "cmd_evaluate"]
 
@@ -64,7 +65,8 @@ def cmd_dataset(ns) -> int:
         return 2
     kinds = ["mix"] if ns.mix else (ns.kind or ["generic"])
     try:
-        recs = dataset(kinds, ns.n, ns.seed, workers=ns.workers, relabel=ns.relabel, fov_deg=ns.fov,
+        recs = dataset(kinds, ns.n, ns.seed, workers=ns.workers, mapper=scheduler_map(ns.scheduler),
+                       relabel=ns.relabel, fov_deg=ns.fov,
                        depth_range=ns.depth_range, world_offset=ns.world_offset,
                        focal=(ns.focal, 0, 0), rounding=not ns.no_rounding,
                        progress=_progress(_show_progress(ns.progress), "dataset"))
@@ -156,6 +158,7 @@ def add_commands(sub) -> None:
     d.add_argument("--format", choices=("jsonl", "npz", "parquet"), default=None,
                    help="file format (default from the file name, else JSON lines)")
     d.add_argument("--workers", type=positive_int, default=1, help="processes to spread the scenes over")
+    add_scheduler_argument(d)
     d.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                    help="progress on stderr (auto: when stderr is a terminal)")
     d.set_defaults(func=cmd_dataset)

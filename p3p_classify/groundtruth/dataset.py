@@ -238,12 +238,14 @@ def _scene_task(args):
     return scene_records(kind, rng, **options)
 
 
-def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=None, **options) -> list[dict]:
+def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=None, mapper=None,
+            **options) -> list[dict]:
     """``n`` scenes of each kind in ``kinds`` (a kind, or ``"mix"`` for the :data:`MIX` blend) as records.
 
     ``options`` go to :func:`scene_records` (relabel, fov_deg, depth_range, world_offset, focal,
     digits, rounding).  ``id`` counts records, ``scene_id`` counts scenes; both are in order of the
-    kinds and then of the scenes, whatever ``workers`` is.
+    kinds and then of the scenes, whatever ``workers`` is.  ``mapper``: an ordered ``map(fn, tasks)``
+    used instead of ``workers`` (``--scheduler``: :func:`p3p_classify.io.runner.scheduler_map`).
     """
     kinds = [kinds] if isinstance(kinds, str) else list(kinds)
     for k in kinds:
@@ -252,7 +254,9 @@ def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=No
     if not isinstance(n, int) or n < 1:
         raise InputError(f"n must be a positive integer, got {n!r}")
     tasks = [(k, seed, i, options) for k in kinds for i in range(n)]
-    if workers > 1:
+    if mapper is not None:
+        groups = _with_progress(mapper(_scene_task, tasks), len(tasks), progress)
+    elif workers > 1:
         from concurrent.futures import ProcessPoolExecutor
         with ProcessPoolExecutor(workers) as pool:
             groups = pool.map(_scene_task, tasks, chunksize=max(1, len(tasks) // (8 * workers)))

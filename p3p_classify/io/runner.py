@@ -28,7 +28,8 @@ Interruption and resume:
   gives up on it (KilledWorker): its lines get the error.
 
 :func:`ordered_map` is the same machinery for any picklable function over any iterable, for
-commands that are not line runners; :func:`add_scheduler_argument` adds ``--scheduler``.
+commands that are not line runners (``dataset`` takes :func:`scheduler_map`); :func:`add_scheduler_argument`
+adds ``--scheduler``.
 
 >>> list(ordered_map(abs, [-3, 1, -2]))
 [3, 1, 2]
@@ -46,7 +47,7 @@ from concurrent.futures import Future
 from p3p_classify.errors import InputError, InternalError, describe
 from p3p_classify.io.jsonl import BOM, INTERNAL, decode_line, dumps
 
-__all__ = ["run", "ordered_map", "backend", "add_scheduler_argument", "add_stream_arguments", "CHUNK"]
+__all__ = ["run", "ordered_map", "scheduler_map", "backend", "add_scheduler_argument", "add_stream_arguments", "CHUNK"]
 
 #: lines per chunk: large enough that a chunk's overhead is small against its lines, small
 #: enough to balance the load over the workers and to feed the progress bar
@@ -252,6 +253,14 @@ def ordered_map(fn, items, scheduler: str | None = None, workers: int = 1, warm=
         where.close(cancel=True)
         raise
     where.close()
+
+
+def scheduler_map(scheduler: str | None):
+    """For a command's ``--scheduler``: None (run as the command does) or an ordered ``map(fn, items)``
+    on that dask cluster (a library function that takes a ``mapper`` uses it in place of its pool)."""
+    if not scheduler:
+        return None
+    return lambda fn, items: ordered_map(fn, items, scheduler=scheduler)
 
 
 # ---- the line runner -----------------------------------------------------------------------------

@@ -57,3 +57,10 @@ def test_a_chunk_whose_dask_worker_dies_gets_errors_and_the_run_goes_on(tmp_path
 def test_a_bad_scheduler_address_is_a_clear_error():
     out = run_cli("batch", "-", "--scheduler", "local:zero", stdin="")
     assert out.returncode == 2 and "local:K needs a number of workers" in out.stderr
+
+
+def test_dataset_on_a_local_cluster_writes_the_bytes_of_a_local_run():
+    args = ("dataset", "-n", "12", "--kind", "generic", "--seed", "2")
+    local, cluster = run_cli(*args), run_cli(*args, "--scheduler", "local:2")
+    assert local.returncode == 0 and cluster.returncode == 0, cluster.stderr
+    assert cluster.stdout == local.stdout and len(local.stdout.splitlines()) >= 12
