@@ -406,8 +406,9 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
     ``ns`` also gives ``workers``, ``progress``, ``scheduler`` and ``resume`` (each optional).  Exit
     status 0 when every line was answered (some may carry errors); 1 when the input cannot be read
     or the output cannot be written; 2 when ``--resume`` finds an output that is not this input's;
-    130 / 143 after SIGINT / SIGTERM (the lines written so far are complete).  A closed standard
-    output (BrokenPipeError) reaches the caller, after the workers are stopped.
+    143 after SIGTERM.  Ctrl-C (KeyboardInterrupt, exit status 130 in the command line) and a closed
+    standard output (BrokenPipeError) reach the caller; either way the workers are stopped first and
+    the lines written so far are complete.
     """
     resume = getattr(ns, "resume", False)
     if resume and ns.output == "-":
@@ -469,8 +470,10 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
             signum = e.signum if isinstance(e, Interrupted) else signal.SIGINT
             of = f" of {total}" if total is not None else ""
             again = "; rerun with --resume to finish" if ns.output != "-" else ""
-            print(f"{label}: interrupted ({signal.Signals(signum).name}) after {done}{of} lines{again}",
+            print(f"{label}: interrupted after {done}{of} lines ({signal.Signals(signum).name}){again}",
                   file=sys.stderr, flush=True)
+            if signum == signal.SIGINT:
+                raise                     # the command line says "interrupted" and exits 130, as for any command
             return INTERRUPTED[signum]
         raise
     finally:

@@ -118,9 +118,10 @@ def test_batch_two_workers_keep_order_and_match_one_worker():
     assert "not JSON" in rows[150]["error"]
 
 
-def test_batch_progress_bar():
+def test_batch_progress_bar(tmp_path):
     lines = _lines(120)
-    out = run("batch", "-", "--workers", "2", "--progress", "always", stdin="\n".join(lines) + "\n")
+    (tmp_path / "in.jsonl").write_text("\n".join(lines) + "\n")      # a file: standard input streams, with no total
+    out = run("batch", tmp_path / "in.jsonl", "--workers", "2", "--progress", "always")
     assert out.returncode == 0, out.stderr
     assert "[#" in out.stderr and "121/121 lines" in out.stderr       # (text mode turns the \r into \n)
     assert "batch: 121 lines" in out.stderr

@@ -117,9 +117,9 @@ def test_an_interrupted_batch_resumes_to_the_same_bytes(batch_files, tmp_path, s
     d, out = batch_files, tmp_path / "out.jsonl"
     code, err = _interrupt(["batch", d / "in.jsonl", "-o", out, "--workers", workers], out, signum)
     assert code == status, err
-    assert "Traceback" not in err and f"interrupted ({signal.Signals(signum).name}) after" in err
+    assert "Traceback" not in err and f"lines ({signal.Signals(signum).name}); rerun with --resume" in err
     written = out.read_bytes()
-    done = int(err.split("after ")[1].split()[0])
+    done = int(err.split("interrupted after ")[1].split()[0])
     assert written.endswith(b"\n") and written.count(b"\n") == done < 6000      # only complete lines
     again = run_cli("batch", d / "in.jsonl", "-o", out, "--workers", workers, "--resume")
     assert again.returncode == 0, again.stderr
