@@ -44,6 +44,8 @@ def cmd_map(ns) -> int:
 
 
 def add_commands(sub) -> None:
+    from p3p_classify.cli import research as cli_research
+    cli_research.add_commands(sub)      # family, catalogue
     mp = sub.add_parser("map", help="exact solution-count map over a grid of two parameters")
     mp.add_argument("--fixed", required=True, metavar="p=..,q=..,r=..",
                     help="the three parameters that stay fixed, e.g. p=1/2,q=1/2,r=1/2")

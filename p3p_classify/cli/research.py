@@ -1,0 +1,176 @@
+"""Command line for the research tools: ``family``, ``catalogue`` (and the output checks ``map`` shares).
+
+Output paths are checked before any computation, and a failed write (a full disk, a
+closed pipe) prints an ``error:`` line instead of a traceback.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+from p3p_classify.errors import InputError, P3PError, exit_code
+
+__all__ = ["add_commands", "check_output_path", "write_text", "progress_bar"]
+
+
+def check_output_path(path: str | None, what: str = "output") -> None:
+    """Raise InputError now if ``path`` cannot be written (missing folder, a folder, no permission)."""
+    if path is None or path == "-":
+        return
+    if os.path.isdir(path):
+        raise InputError(f"{what} {path!r} is a directory")
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"{what} {path!r}: the directory {folder!r} does not exist")
+    if os.path.exists(path) and not os.access(path, os.W_OK) or not os.path.exists(path) and \
+            not os.access(folder, os.W_OK):
+        raise InputError(f"{what} {path!r} is not writable")
+
+
+def write_text(path: str, text: str) -> None:
+    """Write ``text`` to ``path`` ('-': stdout); OSError becomes InputError with the reason in words."""
+    try:
+        if path == "-":
+            sys.stdout.write(text)
+            sys.stdout.flush()
+        else:
+            with open(path, "w", encoding="utf-8") as fh:
+                fh.write(text)
+    except OSError as e:
+        raise InputError(f"cannot write {'stdout' if path == '-' else repr(path)}: {e.strerror or e}") from None
+
+
+def save_figure(fig, path: str) -> None:
+    try:
+        fig.savefig(path, dpi=120, bbox_inches="tight")
+    except OSError as e:
+        raise InputError(f"cannot write {path!r}: {e.strerror or e}") from None
+
+
+def progress_bar(enabled: bool):
+    """A ``progress(done, total)`` callback drawing the stderr bar of :mod:`p3p_classify.io.jsonl`."""
+    if not enabled:
+        return None
+    from p3p_classify.io.jsonl import _progress
+
+    def show(done, total):
+        _progress(done, total)
+        if done >= total:
+            print(file=sys.stderr)
+    return show
+
+
+def _wants_progress(ns) -> bool:
+    mode = getattr(ns, "progress", "auto")
+    return mode == "always" or (mode == "auto" and sys.stderr.isatty())
+
+
+def _fail(e: BaseException) -> int:
+    print(f"error: {e}", file=sys.stderr)
+    return exit_code(e) if isinstance(e, P3PError) else 2
+
+
+# ---- family -------------------------------------------------------------------------------------------
+
+def _points(text: str):
+    rows = [r for r in text.split(";")]
+    if len(rows) != 3:
+        raise InputError(f"--points expects three points 'AX,AY,AZ;BX,BY,BZ;CX,CY,CZ', got {len(rows)}")
+    out = []
+    for name, row in zip("ABC", rows):
+        vals = [v.strip() for v in row.split(",")]
+        if len(vals) != 3:
+            raise InputError(f"point {name} needs three coordinates, got {row!r}")
+        out.append(vals)
+    return out
+
+
+def cmd_family(ns) -> int:
+    from p3p_classify.research.family import family
+    try:
+        check_output_path(ns.png, "--png")
+        lo, hi = (ns.range if ns.range else (None, None))
+        if ns.params is not None:
+            fam = family(ns.params, lo=lo, hi=hi, progress=progress_bar(_wants_progress(ns)))
+        else:
+            if ns.points is None:
+                raise InputError("--camera needs --points")
+            fam = family(points=_points(ns.points), camera=ns.camera, lo=lo, hi=hi,
+                         progress=progress_bar(_wants_progress(ns)))
+        if ns.json:
+            write_text("-", json.dumps(fam.to_dict(ns.digits), indent=2) + "\n")
+        else:
+            write_text("-", _family_text(fam, ns.digits))
+        if ns.png:
+            from p3p_classify.research.family import plot_family
+            ax = plot_family(fam)
+            save_figure(ax.figure, ns.png)
+    except (P3PError, ImportError) as e:
+        return _fail(e)
+    return 0
+
+
+def _fmt_counts(d) -> str:
+    if not d.get("defined", True):
+        return "undefined (pole of the parametrisation or camera on a world point)"
+    if d["curve"]:
+        return "a curve of solutions"
+    return f"{d['n_physical']} physical, {d['n_real']} real, {d['n_complex']} complex" + (
+        f"; components {d['components']}" if d.get("components") is not None else "")
+
+
+def _family_text(fam, digits: int) -> str:
+    d = fam.to_dict(digits)
+    lines = [f"family          {d['family']}",
+             f"borders         {'proven complete' if d['proven'] else 'NOT proven complete'}"
+             f" ({len(d['critical'])} critical values)"]
+    if d["identically_zero"]:
+        lines.append(f"on the strata   {', '.join(n + ' = 0' for n in d['identically_zero'])} for every t")
+    for note in d["notes"]:
+        lines.append(f"note            {note}")
+    for iv, crit in zip(d["intervals"], d["critical"] + [None]):
+        lo = "-inf" if iv["lo"] is None else iv["lo"]
+        hi = "+inf" if iv["hi"] is None else iv["hi"]
+        lines.append(f"  ({lo}, {hi})  {_fmt_counts(iv)}   [sample t = {iv['sample']}]")
+        if crit is not None:
+            lines.append(f"t = {crit['t']}  {_fmt_counts(crit)}"
+                         + (f"; multiplicities {crit['multiplicities']}" if crit.get("multiplicities") else ""))
+            lines.append(f"      root of {crit['polynomial']} in [{crit['interval'][0]}, {crit['interval'][1]}]:"
+                         f" {'; '.join(crit['reasons'])}")
+    return "\n".join(lines) + "\n"
+
+
+# ---- catalogue ----------------------------------------------------------------------------------------
+
+def cmd_catalogue(ns) -> int:
+    from p3p_classify.research import catalogue
+    try:
+        rows = catalogue.load()
+        if ns.json:
+            write_text("-", "".join(json.dumps(r) + "\n" for r in rows))
+        else:
+            write_text("-", catalogue.summary_table(rows))
+    except P3PError as e:
+        return _fail(e)
+    return 0
+
+
+def add_commands(sub) -> None:
+    from p3p_classify.cli.args import positive_int
+    f = sub.add_parser("family", help="exact classification along a one-parameter family (critical values of t)")
+    src = f.add_mutually_exclusive_group(required=True)
+    src.add_argument("--params", metavar="P,Q,R,A,B",
+                     help="five comma-separated rational expressions in t, e.g. 't,t,t,1,1'")
+    src.add_argument("--camera", metavar="X,Y,Z", help="the camera centre O(t): three rational expressions in t")
+    f.add_argument("--points", metavar="AX,AY,AZ;BX,BY,BZ;CX,CY,CZ", help="world points A, B, C (with --camera)")
+    f.add_argument("--range", nargs=2, metavar=("LO", "HI"), help="restrict t to (LO, HI) (default: all of R)")
+    f.add_argument("--json", action="store_true", help="print the result as JSON")
+    f.add_argument("--digits", type=positive_int, default=20, help="significant digits of each critical value")
+    f.add_argument("--png", help="draw the counts against t (needs matplotlib)")
+    f.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                   help="progress bar on stderr (auto: when stderr is a terminal)")
+    f.set_defaults(func=cmd_family)
+    c = sub.add_parser("catalogue", help="the catalogue of strata: exact instances, components, rational scenes")
+    c.add_argument("--json", action="store_true", help="print the catalogue records (JSON lines)")
+    c.set_defaults(func=cmd_catalogue)

@@ -1,0 +1,685 @@
+"""Exact classification along a one-parameter family, with borders proven complete.
+
+A family is either five rational functions of t for (p, q, r, a, b), or a camera centre
+O(t) (three rational functions) moving relative to fixed rational world points A, B, C.
+Both are written as two polynomials P1, P2 in (t, x, y) over Q and a third, V, whose sign
+is part of "physical" (x > 0, y > 0, V > 0):
+
+* parameters: P1, P2 are p1, p2 of ES times the denominators, V = x^2 + y^2 - r x y;
+* camera: with d_A = |O - A| etc. and x = xi d_A/d_C, y = eta d_B/d_C (a positive
+  rescaling, so physical is unchanged), d_C^2 p1 and d_C^2 p2 have rational coefficients:
+  the cosines enter only as 2 (B-O).(C-O) / (d_B d_C) * y = 2 (B-O).(C-O) eta / d_C^2, and so on.
+
+**Why the borders are complete.**  With a rational shear u = x + s y chosen so that P1 has a
+y^2 coefficient c(t) that is not identically zero, let E(u, t) = Res_y(P1, P2), E_red its
+squarefree part over Q(t), and ``A(u, t) y + B(u, t) = a2 P2 - b2 P1`` the first subresultant,
+with gcd(E_red, A) = 1 over Q(t).  On an open interval of t that contains no real root of
+
+    c, lc_u(E), disc_u(E_red), Res_u(E_red, A), the denominators,
+    the eliminants of {P1, P2, x}, {P1, P2, y}, {P1, P2, V}, and (parameter families) every
+    condition of the table that is not identically zero on the family,
+
+(1) E(., t) has constant degree and deg E_red distinct simple roots, which move analytically;
+(2) each root carries exactly one solution, y = -B/A, so ES has a constant number of distinct
+solutions, moving continuously; (3) a non-real solution cannot become real without meeting its
+conjugate, which (1) excludes, so the real count is constant; (4) x, y and V of a real solution
+change sign only through 0, which the eliminants exclude, so the physical count is constant;
+(5) the zero pattern of the table's conditions, hence the applying components, is constant.
+Every interval's count is then computed exactly at one rational sample.  At a critical value
+t0 (an algebraic number) the counts are computed exactly over Q(t0) by
+:mod:`p3p_classify.research.numberfield`.
+
+>>> fam = family(params="t,t,t,1,1", lo="1", hi="3/2")
+>>> [(str(c.t_digits(6)), c.n_physical) for c in fam.critical][:2]
+[('1.00000', 2), ('1.20000', 3)]
+"""
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass, field
+from functools import cmp_to_key
+
+from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
+
+from p3p_classify.errors import GeometryError, InputError
+from p3p_classify.exact import linalg as la
+from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, compare_real, factor_over_q, roots_of
+from p3p_classify.exact.rationals import to_rational
+from p3p_classify.research.numberfield import SHEARS, TUY, TXY, NumberField, count_solutions
+from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE
+
+__all__ = ["RationalFunction", "parse_family", "family", "Family", "Critical", "Interval", "simplest_between"]
+
+_T = fmpq_poly([0, 1])
+_TU = fmpq_mpoly_ctx.get(("t", "u"), "lex")
+MAX_DEGREE = 40          # of an expression's numerator or denominator in t
+
+
+# ---- rational functions of t and their parser --------------------------------------------------------
+
+class RationalFunction:
+    """num(t) / den(t) with fmpq_poly numerator and denominator (den monic, gcd 1)."""
+
+    __slots__ = ("num", "den")
+
+    def __init__(self, num, den=None):
+        num = fmpq_poly(num)
+        den = fmpq_poly([1]) if den is None else fmpq_poly(den)
+        if den == 0:
+            raise InputError("division by zero in a family expression")
+        g = num.gcd(den) if num != 0 else den
+        num, den = num / g if g != 0 else num, den / g if g != 0 else den
+        # fmpq_poly division by a polynomial is exact here (g divides both)
+        lc = den.leading_coefficient()
+        self.num, self.den = fmpq_poly(num) / lc, fmpq_poly(den) / lc
+
+    def __add__(self, o):
+        o = _rf(o)
+        return RationalFunction(self.num * o.den + o.num * self.den, self.den * o.den)
+
+    __radd__ = __add__
+
+    def __neg__(self):
+        return RationalFunction(-self.num, self.den)
+
+    def __sub__(self, o):
+        return self + (-_rf(o))
+
+    def __rsub__(self, o):
+        return _rf(o) - self
+
+    def __mul__(self, o):
+        o = _rf(o)
+        return RationalFunction(self.num * o.num, self.den * o.den)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, o):
+        o = _rf(o)
+        if o.num == 0:
+            raise InputError("division by an expression that is identically zero")
+        return RationalFunction(self.num * o.den, self.den * o.num)
+
+    def __rtruediv__(self, o):
+        return _rf(o) / self
+
+    def __pow__(self, k: int):
+        if k < 0:
+            return RationalFunction(1) / (self ** -k)
+        out = RationalFunction(1)
+        for _ in range(k):
+            out = out * self
+        return out
+
+    @property
+    def is_constant(self) -> bool:
+        return self.num.degree() <= 0 and self.den.degree() <= 0
+
+    def __call__(self, t: fmpq):
+        d = self.den(t)
+        return None if d == 0 else self.num(t) / d
+
+    def __str__(self) -> str:
+        def show(f):
+            return str(f).replace("x", "t")
+        return show(self.num) if self.den == 1 else f"({show(self.num)})/({show(self.den)})"
+
+
+def _rf(v) -> RationalFunction:
+    return v if isinstance(v, RationalFunction) else RationalFunction(fmpq_poly([fmpq(v)]))
+
+
+def _evaluate(node, where: str):
+    if isinstance(node, ast.Expression):
+        return _evaluate(node.body, where)
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
+        return RationalFunction(fmpq_poly([to_rational(repr(node.value) if isinstance(node.value, float)
+                                                       else node.value, where)]))
+    if isinstance(node, ast.Name) and node.id == "t":
+        return RationalFunction(_T)
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        v = _evaluate(node.operand, where)
+        return -v if isinstance(node.op, ast.USub) else v
+    if isinstance(node, ast.BinOp):
+        left = _evaluate(node.left, where)
+        if isinstance(node.op, ast.Pow):
+            if not (isinstance(node.right, ast.Constant) and type(node.right.value) is int
+                    and abs(node.right.value) <= MAX_DEGREE):
+                raise InputError(f"{where}: exponents must be integers of size at most {MAX_DEGREE}")
+            out = left ** node.right.value
+        else:
+            right = _evaluate(node.right, where)
+            ops = {ast.Add: lambda u, v: u + v, ast.Sub: lambda u, v: u - v, ast.Mult: lambda u, v: u * v,
+                   ast.Div: lambda u, v: u / v}
+            if type(node.op) not in ops:
+                raise InputError(f"{where}: only + - * / ** are allowed")
+            out = ops[type(node.op)](left, right)
+        if max(out.num.degree(), out.den.degree()) > MAX_DEGREE:
+            raise InputError(f"{where}: degree in t above {MAX_DEGREE}")
+        return out
+    raise InputError(f"{where}: only numbers, t, + - * / and integer powers are allowed")
+
+
+def parse_expression(text: str, where: str = "expression") -> RationalFunction:
+    """A rational function of t from text such as ``"(t^2+1)/(2*t)"`` (``^`` means power)."""
+    text = text.strip()
+    if not text:
+        raise InputError(f"{where} is empty")
+    try:
+        tree = ast.parse(text.replace("^", "**"), mode="eval")
+    except SyntaxError:
+        raise InputError(f"{where}: cannot read {text!r} as an expression in t") from None
+    return _evaluate(tree, where)
+
+
+def parse_family(text: str, count: int = 5, names=PARAMETERS) -> list[RationalFunction]:
+    """``count`` comma-separated rational expressions in t (default: p, q, r, a, b)."""
+    parts = [s for s in text.split(",")]
+    if len(parts) != count:
+        raise InputError(f"expected {count} comma-separated expressions ({', '.join(names)}), got {len(parts)}")
+    return [parse_expression(s, f"expression for {n}") for s, n in zip(parts, names)]
+
+
+# ---- polynomials over Q[t] ---------------------------------------------------------------------------
+
+def _lift(poly: fmpq_poly, ctx=TXY):
+    """A univariate polynomial in t as an mpoly in ``ctx`` (t is its first variable)."""
+    n = ctx.nvars()
+    return ctx.from_dict({(i,) + (0,) * (n - 1): c for i, c in enumerate(poly.coeffs()) if c != 0})
+
+
+def _in_t(mp) -> fmpq_poly:
+    """An mpoly free of every variable but the first (t) as an fmpq_poly."""
+    d = mp.to_dict()
+    dense = [fmpq(0)] * (max((e[0] for e in d), default=-1) + 1)
+    for e, c in d.items():
+        if any(e[1:]):
+            raise ValueError("polynomial depends on more than t")
+        dense[e[0]] = c
+    return fmpq_poly(dense)
+
+
+def _coefficient_in(mp, var: int, k: int, ctx):
+    """The coefficient of var^k as an mpoly of the same context."""
+    return ctx.from_dict({e[:var] + (0,) + e[var + 1:]: c for e, c in mp.to_dict().items() if e[var] == k})
+
+
+def _degree(mp, var: int) -> int:
+    return max((e[var] for e in mp.to_dict()), default=-1)
+
+
+def _lead(mp, var: int, ctx):
+    return _coefficient_in(mp, var, _degree(mp, var), ctx)
+
+
+def _common_root_border(f, g, var: int, ctx) -> list:
+    """Polynomials in t whose real roots include every t where f, g (in ctx, free of the third
+    variable) gain a common root in ``var`` beyond the ones they share identically."""
+    G = f.gcd(g)
+    if _degree(G, var) <= 0:
+        res = f.resultant(g, ctx.names()[var])
+        return [_in_t(res)] if res != 0 else []
+    k1, k2 = f / G, g / G
+    out = [_in_t(_lead(G, var, ctx)) if _free_of_others(_lead(G, var, ctx)) else None]
+    res = k1.resultant(k2, ctx.names()[var]) if _degree(k1, var) > 0 and _degree(k2, var) > 0 else None
+    out.append(_in_t(res) if res is not None and res != 0 else None)
+    for k in (k1, k2):
+        lead = _lead(k, var, ctx)
+        out.append(_in_t(lead) if _free_of_others(lead) else None)
+    return [p for p in out if p is not None]
+
+
+def _free_of_others(mp) -> bool:
+    return all(not any(e[1:]) for e in mp.to_dict())
+
+
+# ---- the family ------------------------------------------------------------------------------------
+
+@dataclass
+class Critical:
+    """A critical value: an exact real algebraic number with the counts there."""
+    t: AlgebraicNumber
+    reasons: list
+    defined: bool = True
+    n_physical: int | None = None
+    n_real: int | None = None
+    n_complex: int | None = None
+    curve: bool = False
+    components: list | None = None
+    multiplicities: list | None = None
+
+    def t_digits(self, n: int = 20) -> str:
+        return self.t.digits(n)
+
+    def to_dict(self, digits: int = 20) -> dict:
+        lo, hi = short_isolating_interval(self.t)
+        return {"t": self.t.digits(digits), "polynomial": [int(c) for c in self.t.poly.coeffs()],
+                "interval": [str(lo), str(hi)], "reasons": self.reasons, "defined": self.defined,
+                "n_physical": self.n_physical, "n_real": self.n_real, "n_complex": self.n_complex,
+                "curve": self.curve, "components": self.components, "multiplicities": self.multiplicities}
+
+
+@dataclass
+class Interval:
+    """An open interval between consecutive critical values (None: unbounded) with its constant counts."""
+    lo: AlgebraicNumber | None
+    hi: AlgebraicNumber | None
+    sample: fmpq
+    n_physical: int | None
+    n_real: int | None
+    n_complex: int | None
+    curve: bool = False
+    components: list | None = None
+
+    def to_dict(self, digits: int = 20) -> dict:
+        return {"lo": None if self.lo is None else self.lo.digits(digits),
+                "hi": None if self.hi is None else self.hi.digits(digits), "sample": str(self.sample),
+                "n_physical": self.n_physical, "n_real": self.n_real, "n_complex": self.n_complex,
+                "curve": self.curve, "components": self.components}
+
+
+@dataclass
+class Family:
+    """The result of :func:`family`: critical values and intervals in increasing order."""
+    kind: str
+    description: str
+    border_polynomials: list
+    critical: list = field(default_factory=list)
+    intervals: list = field(default_factory=list)
+    identically_zero: list = field(default_factory=list)
+    proven: bool = True
+    notes: list = field(default_factory=list)
+
+    def to_dict(self, digits: int = 20) -> dict:
+        return {"family": self.description, "kind": self.kind, "proven": self.proven, "notes": self.notes,
+                "identically_zero": self.identically_zero,
+                "critical": [c.to_dict(digits) for c in self.critical],
+                "intervals": [i.to_dict(digits) for i in self.intervals]}
+
+    def count_at(self, t) -> dict:
+        """Counts at any t (rational), read from the critical values and intervals (no solving)."""
+        t = to_rational(t, "t")
+        T = _rational_number(t)
+        for c in self.critical:
+            if compare_real(c.t, T) == 0:
+                return {"n_physical": c.n_physical, "n_real": c.n_real, "n_complex": c.n_complex}
+        for iv in self.intervals:
+            if (iv.lo is None or compare_real(iv.lo, T) < 0) and (iv.hi is None or compare_real(T, iv.hi) < 0):
+                return {"n_physical": iv.n_physical, "n_real": iv.n_real, "n_complex": iv.n_complex}
+        raise InputError(f"t = {t} is outside the family's range")
+
+
+def short_isolating_interval(z: AlgebraicNumber) -> tuple:
+    """Rational (lo, hi) around the real algebraic z with small denominators that holds no other root
+    of z's minimal polynomial (checked against every other root's ball); a point for a rational z."""
+    if z.rational is not None:
+        return z.rational, z.rational
+    from p3p_classify.exact.algebraic import arb_interval
+    others = [w for w in roots_of(z.poly) if not w.equals(z)]
+    prec = 32
+    while True:
+        lo, hi = arb_interval(z.real_ball(max(prec, BASE_PREC)))
+        width = max(hi - lo, fmpq(1, 2 ** prec))
+        slo, shi = simplest_between(lo - width * 4, lo), simplest_between(hi, hi + width * 4)
+        def clear(w):
+            b = w.ball(max(prec, BASE_PREC))
+            return not b.imag.contains(0) or b.real < slo or b.real > shi
+        if all(clear(w) for w in others):
+            return slo, shi
+        prec *= 2
+
+
+def _rational_number(v: fmpq) -> AlgebraicNumber:
+    v = fmpq(v)
+    return AlgebraicNumber(fmpz_poly([-int(v.p), int(v.q)]), acb(v), BASE_PREC)
+
+
+def _to_mpoly(rf_num: fmpq_poly):
+    return _lift(rf_num)
+
+
+class _System:
+    """P1, P2, V in TXY (t, x, y) with denominators cleared, and how to evaluate at one t."""
+
+    def __init__(self, kind, P1, P2, V, denominators, params=None, cosines_rational=True):
+        self.kind, self.P1, self.P2, self.V = kind, P1, P2, V
+        self.denominators = denominators
+        self.params = params
+
+
+def _parameter_system(fns) -> _System:
+    t, x, y = TXY.gens()
+    p, q, r, a, b = fns
+    D = p.den * q.den * r.den * a.den * b.den       # a common denominator
+    def m(f):
+        return _lift(f.num * (D / f.den)) if f.num != 0 else TXY.from_dict({})
+    P, Q, R, A, B, Dm = m(p), m(q), m(r), m(a), m(b), _lift(D)
+    # D^2 p1 and D^2 p2 (each term has at most two parameters)
+    P1 = (Dm * Dm - Dm * A) * y ** 2 - Dm * A * x ** 2 - Dm * P * y + A * R * x * y + Dm * Dm
+    P2 = (Dm * Dm - Dm * B) * x ** 2 - Dm * B * y ** 2 - Dm * Q * x + B * R * x * y + Dm * Dm
+    V = Dm * x ** 2 + Dm * y ** 2 - R * x * y
+    return _System("parameters", P1, P2, V, [f.den for f in fns], params=fns)
+
+
+def _camera_system(points, camera) -> _System:
+    A, B, C = points
+    if la.cross(la.sub(B, A), la.sub(C, A)) == (0, 0, 0):
+        raise GeometryError("A, B and C are collinear (or coincide): no triangle")
+    t, x, y = TXY.gens()
+    O = camera
+    D = O[0].den * O[1].den * O[2].den
+    Om = [(_lift(c.num * (D / c.den))) for c in O]         # D * O as polynomials
+    Dm = _lift(D)
+    def rel(P):                                             # D * (P - O)
+        return [Dm * c - o for c, o in zip(P, Om)]
+    vA, vB, vC = rel(A), rel(B), rel(C)
+    def dot(u, v):
+        return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+    dA, dB, dC = dot(vA, vA), dot(vB, vB), dot(vC, vC)      # D^2 d^2
+    gAB, gBC, gAC = dot(vA, vB), dot(vB, vC), dot(vA, vC)
+    c2 = la.norm2(la.sub(B, A))
+    a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+    P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
+    P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
+    V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
+    sys_ = _System("camera", P1, P2, V, [c.den for c in O])
+    sys_.distances = [_in_t(d) for d in (dA, dB, dC)]
+    # coplanar rays: G = p^2 + q^2 + r^2 - p q r - 4 is rational in t; its numerator times dA dB dC
+    G = 4 * gBC ** 2 * dA + 4 * gAC ** 2 * dB + 4 * gAB ** 2 * dC - 8 * gAB * gBC * gAC - 4 * dA * dB * dC
+    sys_.coplanar = _in_t(G)
+    return sys_
+
+
+# the conditions that some triangular set tests: only their zeros change the applying components
+_USED_CONDITIONS = tuple(c for c in CONDITIONS if any(c in ts.zero or c in ts.nonzero for ts in TABLE))
+
+
+def _condition_polynomials(fns):
+    """Each condition of the table on the family: name -> numerator in t (fmpq_poly)."""
+    from p3p_classify.table.polynomials import full_polynomial
+    out = {}
+    for name in _USED_CONDITIONS:
+        poly = full_polynomial(name)
+        total = RationalFunction(0)
+        for exps, c in poly.to_dict().items():
+            if any(exps[5:]):
+                continue
+            term = RationalFunction(fmpq_poly([fmpq(int(c))]))
+            for f, e in zip(fns, exps[:5]):
+                if e:
+                    term = term * f ** e
+            total = total + term
+        out[name] = total.num
+    return out
+
+
+def _borders(system: _System, notes: list) -> tuple[list, bool]:
+    """(list of (polynomial in t, reason)), proven."""
+    out = [(d, "pole of the parametrisation") for d in system.denominators if d.degree() > 0]
+    t, x, y = TXY.gens()
+    P1, P2, V = system.P1, system.P2, system.V
+    proven = False
+    for s in SHEARS:
+        tt, u, yy = TUY.gens()
+        S1 = P1.compose(tt, u - s * yy, yy, ctx=TUY)
+        S2 = P2.compose(tt, u - s * yy, yy, ctx=TUY)
+        c = _coefficient_in(S1, 2, 2, TUY)
+        if c == 0 or not _free_of_others(c) or _degree(S1, 2) != 2:
+            continue
+        E = S1.resultant(S2, "y")
+        if E == 0:
+            notes.append("the solution set is a curve for every t (P1 and P2 share a factor): "
+                         "only the poles and the table's conditions are borders")
+            return out, False
+        E2 = _TU.from_dict({(e[0], e[1]): v for e, v in E.to_dict().items()})
+        _, sqf = E2.factor_squarefree()
+        Ered = _TU.from_dict({(0, 0): 1})
+        for f, _ in sqf:
+            if _degree(f, 1) > 0:
+                Ered = Ered * f
+        a2, b2 = c, _coefficient_in(S2, 2, 2, TUY)
+        Ay = a2 * _coefficient_in(S2, 2, 1, TUY) - b2 * _coefficient_in(S1, 2, 1, TUY)
+        Amp = _TU.from_dict({(e[0], e[1]): v for e, v in Ay.to_dict().items()})
+        if _degree(Ered.gcd(Amp), 1) > 0:
+            continue
+        out.append((_in_t(c), "leading coefficient of the shear"))
+        out.append((_in_t(_lead(E2, 1, _TU)), "a solution goes to infinity or the solution set becomes a curve"))
+        if _degree(Ered, 1) > 0:
+            out.append((_in_t(Ered.discriminant("u")) if _degree(Ered, 1) > 1 else fmpq_poly([1]),
+                        "discriminant of the eliminant (solutions meet)"))
+            out.append((_in_t(Ered.resultant(Amp, "u")), "two solutions over one projection"))
+        proven = True
+        break
+    if not proven:
+        notes.append("no admissible shear: the counts between critical values are not proven constant")
+    zero_x = [P.compose(t, TXY.from_dict({}), y) for P in (P1, P2)]
+    zero_y = [P.compose(t, x, TXY.from_dict({})) for P in (P1, P2)]
+    for polys in _common_root_border(zero_x[0], zero_x[1], 2, TXY):
+        out.append((polys, "a solution passes through x = 0"))
+    for polys in _common_root_border(zero_y[0], zero_y[1], 1, TXY):
+        out.append((polys, "a solution passes through y = 0"))
+    R1, R2 = P1.resultant(V, "y"), P2.resultant(V, "y")
+    for polys in _common_root_border(R1, R2, 1, TXY):
+        out.append((polys, "a solution passes through v = 0"))
+    return out, proven
+
+
+def simplest_between(lo: fmpq, hi: fmpq) -> fmpq:
+    """A rational of small denominator strictly between lo < hi (Stern-Brocot descent)."""
+    from math import floor
+    lo, hi = fmpq(lo), fmpq(hi)
+    if not lo < hi:
+        raise ValueError("need lo < hi")
+    if lo < 0 < hi:
+        return fmpq(0)
+    if hi <= 0:
+        return -simplest_between(-hi, -lo)
+    n = floor(lo)
+    if n + 1 < hi:
+        return fmpq(n + 1)
+    if lo == n:
+        return fmpq(n) + fmpq(1, floor(1 / (hi - n)) + 1)
+    return fmpq(n) + 1 / simplest_between(1 / (hi - n), 1 / (lo - n))
+
+
+def _gap_rational(left: AlgebraicNumber, right: AlgebraicNumber) -> fmpq:
+    prec = BASE_PREC
+    while True:
+        a, b = left.real_ball(prec), right.real_ball(prec)
+        if a < b:
+            from p3p_classify.exact.algebraic import arb_interval
+            return simplest_between(arb_interval(a)[1], arb_interval(b)[0])
+        prec *= 2
+
+
+def family(params: str | list | None = None, *, points=None, camera: str | list | None = None,
+           lo=None, hi=None, progress=None) -> Family:
+    """Classify a one-parameter family exactly (see the module docstring).
+
+    ``params``: five rational expressions in t (text "e1,...,e5" or a list) for p, q, r, a, b;
+    or ``points`` (A, B, C rational 3-vectors) with ``camera``: three expressions for O(t).
+    ``lo``/``hi`` restrict t (rational; None: unbounded).  ``progress(done, total)`` is called
+    while the critical values and intervals are solved.
+    """
+    notes: list = []
+    if (params is None) == (camera is None):
+        raise InputError("give either params (p, q, r, a, b in t) or points with a camera path")
+    lo = None if lo is None else to_rational(lo, "range start")
+    hi = None if hi is None else to_rational(hi, "range end")
+    if lo is not None and hi is not None and not lo < hi:
+        raise InputError(f"the range must have LO < HI, got {lo} >= {hi}")
+    identically_zero: list = []
+    if params is not None:
+        fns = parse_family(params) if isinstance(params, str) else [
+            f if isinstance(f, RationalFunction) else parse_expression(str(f), f"expression for {n}")
+            for f, n in zip(params, PARAMETERS)]
+        if len(fns) != 5:
+            raise InputError("a parameter family needs five expressions (p, q, r, a, b)")
+        if all(f.is_constant for f in fns):
+            raise InputError("the family is constant: no expression depends on t")
+        system = _parameter_system(fns)
+        description = "(p, q, r, a, b) = (" + ", ".join(str(f) for f in fns) + ")"
+        conditions = _condition_polynomials(fns)
+        identically_zero = [n for n, c in conditions.items() if c == 0]
+        extra = [(c, f"condition {n} = 0 (the applying components change)") for n, c in conditions.items()
+                 if c != 0 and c.degree() > 0]
+    else:
+        if points is None:
+            raise InputError("a camera path needs the world points A, B, C")
+        pts = [tuple(to_rational(v, "world coordinate") for v in P) for P in points]
+        if len(pts) != 3 or any(len(P) != 3 for P in pts):
+            raise InputError("give three world points A, B, C with three coordinates each")
+        fns = parse_family(camera, 3, ("X", "Y", "Z")) if isinstance(camera, str) else [
+            f if isinstance(f, RationalFunction) else parse_expression(str(f), "camera coordinate") for f in camera]
+        if all(f.is_constant for f in fns):
+            raise InputError("the family is constant: the camera does not move")
+        system = _camera_system(pts, fns)
+        description = "camera O(t) = (" + ", ".join(str(f) for f in fns) + ") over A, B, C = " + \
+            "; ".join(",".join(str(v) for v in P) for P in pts)
+        extra = [(d, "the camera meets a world point") for d in system.distances]
+        if system.coplanar != 0:
+            extra.append((system.coplanar, "the rays become coplanar (camera in the plane of A, B, C)"))
+        else:
+            identically_zero.append("G")
+            notes.append("the camera stays in the plane of A, B, C: the rays are coplanar for every t")
+    borders, proven = _borders(system, notes)
+    borders += extra
+    # irreducible factors, each with every reason that produced it
+    factors: dict = {}
+    for poly, reason in borders:
+        if poly == 0 or poly.degree() <= 0:
+            continue
+        for f, _ in factor_over_q(poly):
+            key = tuple(int(c) for c in f.coeffs())
+            factors.setdefault(key, (f, []))
+            if reason not in factors[key][1]:
+                factors[key][1].append(reason)
+    roots = []
+    lo_n = None if lo is None else _rational_number(lo)
+    hi_n = None if hi is None else _rational_number(hi)
+    for f, reasons in factors.values():
+        for z in roots_of(f):
+            if not z.is_real:
+                continue
+            if lo_n is not None and compare_real(z, lo_n) <= 0:
+                continue
+            if hi_n is not None and compare_real(z, hi_n) >= 0:
+                continue
+            roots.append((z, reasons))
+    roots.sort(key=cmp_to_key(lambda u, v: compare_real(u[0], v[0])))
+    fam = Family(system.kind, description, [[int(c) for c in f.coeffs()] for f, _ in factors.values()],
+                 identically_zero=identically_zero, proven=proven, notes=notes)
+    total = 2 * len(roots) + 1
+    done = 0
+    for z, reasons in roots:
+        fam.critical.append(_at_critical(system, z, reasons, identically_zero))
+        done += 1
+        if progress:
+            progress(done, total)
+    bounds = [None if lo is None else lo_n] + [z for z, _ in roots] + [None if hi is None else hi_n]
+    for left, right in zip(bounds, bounds[1:]):
+        sample = _sample(left, right)
+        counts = _at_rational(system, sample)
+        fam.intervals.append(Interval(left, right, sample, counts["n_physical"], counts["n_real"],
+                                      counts["n_complex"], counts["curve"], counts.get("components")))
+        done += 1
+        if progress:
+            progress(done, total)
+    return fam
+
+
+def _sample(left, right) -> fmpq:
+    """A simple rational strictly inside the interval (left, right) (None: unbounded)."""
+    from math import ceil, floor
+
+    from p3p_classify.exact.algebraic import arb_interval
+    if left is None and right is None:
+        return fmpq(0)
+    if left is None:
+        return fmpq(floor(arb_interval(right.real_ball())[0]) - 1)
+    if right is None:
+        return fmpq(ceil(arb_interval(left.real_ball())[1]) + 1)
+    return _gap_rational(left, right)
+
+
+def _at_rational(system: _System, t: fmpq) -> dict:
+    """Exact counts at a rational t (the engine for parameter families; the number-field route for cameras)."""
+    if any(d(t) == 0 for d in system.denominators):
+        return {"n_physical": None, "n_real": None, "n_complex": None, "curve": False, "defined": False}
+    if system.kind == "parameters":
+        from p3p_classify.engine.solve import solve_point
+        point = tuple(f(t) for f in system.params)
+        res = solve_point(point)
+        return {"n_physical": None if res.infinite else len(res.solutions),
+                "n_real": None if res.infinite else res.n_real,
+                "n_complex": None if res.infinite else res.n_complex, "curve": bool(res.infinite),
+                "components": list(res.components),
+                "multiplicities": None if res.infinite else sorted(pt.multiplicity for pt in res.points)}
+    if any(d(t) == 0 for d in system.distances):
+        return {"n_physical": None, "n_real": None, "n_complex": None, "curve": False, "defined": False}
+    return dict(count_solutions(NumberField.rational(t), system.P1, system.P2, system.V))
+
+
+def _at_critical(system: _System, z: AlgebraicNumber, reasons, identically_zero) -> Critical:
+    if z.rational is not None:
+        counts = _at_rational(system, z.rational)
+        defined = counts.get("defined", True)
+    else:
+        m = fmpq_poly(z.poly)
+        if any(d % m == 0 for d in system.denominators) or (
+                system.kind == "camera" and any(d % m == 0 for d in system.distances)):
+            defined, counts = False, {}
+        else:
+            defined = True
+            counts = dict(count_solutions(NumberField(m, z), system.P1, system.P2, system.V))
+            if system.kind == "parameters":
+                counts["components"] = _components_at(system.params, m)
+    return Critical(z, list(reasons), defined, counts.get("n_physical"), counts.get("n_real"),
+                    counts.get("n_complex"), bool(counts.get("curve")), counts.get("components"),
+                    counts.get("multiplicities"))
+
+
+def _components_at(fns, m: fmpq_poly) -> list:
+    """The components at an irrational root of m: the table's zero pattern there, decided exactly."""
+    from p3p_classify.engine.classify import applying_sets
+    conds = _condition_polynomials(fns)
+    values = dict.fromkeys(CONDITIONS, 1)          # conditions no set tests do not matter
+    values.update({n: (0 if c % m == 0 else 1) for n, c in conds.items()})
+    return sorted({ts.component for ts in applying_sets(values)})
+
+
+def plot_family(fam: Family, ax=None):
+    """Draw n_physical and n_real against t (matplotlib, the ``plot`` extra); returns the axes.
+
+    Each open interval is a flat segment, each critical value a dot at its own count.
+    """
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise ImportError("plotting needs matplotlib: pip install 'p3p_classify[plot]'") from None
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 3.5))
+    xs = [float(c.t) for c in fam.critical]
+    span = (max(xs) - min(xs)) if len(xs) > 1 else 2.0
+    left = xs[0] - 0.15 * span if xs else -1.0
+    right = xs[-1] + 0.15 * span if xs else 1.0
+    for key, colour in (("n_real", "tab:blue"), ("n_physical", "tab:red")):
+        for iv in fam.intervals:
+            lo = float(iv.lo) if iv.lo is not None else left
+            hi = float(iv.hi) if iv.hi is not None else right
+            v = getattr(iv, key)
+            if v is not None:
+                ax.plot([lo, hi], [v, v], color=colour, lw=2, label=key if iv is fam.intervals[0] else None)
+        for c in fam.critical:
+            v = getattr(c, key)
+            if v is not None:
+                ax.plot([float(c.t)], [v], "o", color=colour, ms=4)
+    for x in xs:
+        ax.axvline(x, color="grey", lw=0.5, ls=":")
+    ax.set_xlabel("t")
+    ax.set_ylabel("solutions")
+    ax.set_title(fam.description, fontsize=8)
+    ax.legend(loc="best", fontsize=8)
+    return ax
