@@ -1,0 +1,142 @@
+"""Families: the borders are complete (constant counts at several rationals of each interval, the
+engine agrees at every rational critical value) and bad input gets specific errors."""
+from __future__ import annotations
+
+import json
+import random
+
+import pytest
+from flint import fmpq
+
+from p3p_classify.engine.solve import solve_point
+from p3p_classify.errors import GeometryError, InputError
+from p3p_classify.research.family import family, simplest_between
+from p3p_classify.research.numberfield import NumberField, count_solutions
+from tests.conftest import run_cli
+
+
+def _inner_rationals(fam, iv, k=3):
+    """k distinct rationals inside the open interval (beside its sample)."""
+    out = [iv.sample]
+    lo = None if iv.lo is None else iv.lo.isolating_interval()[1]
+    hi = None if iv.hi is None else iv.hi.isolating_interval()[0]
+    for step in range(1, k):
+        if lo is None and hi is None:
+            out.append(fmpq(step * 7, 3))
+        elif lo is None:
+            out.append(hi - step * fmpq(5, 3))
+        elif hi is None:
+            out.append(lo + step * fmpq(5, 3))
+        else:
+            out.append(lo + (hi - lo) * fmpq(step, k + 1))
+    return out
+
+
+def _check_constant(fam, params):
+    for iv in fam.intervals:
+        for t in _inner_rationals(fam, iv):
+            res = solve_point(tuple(f(t) for f in params))
+            assert (len(res.solutions), res.n_real, res.n_complex) == (iv.n_physical, iv.n_real, iv.n_complex), \
+                (str(t), iv.to_dict())
+            assert list(res.components) == iv.components
+
+
+FAMILIES = ["t,t,t,1,1", "t,1/2,1/3,1,1", "1/2,t,t,t,1/2", "t,1,t,1,(t^2+1)/2", "0,1/2,t,1/3,2/3"]
+
+
+@pytest.mark.parametrize("text", FAMILIES)
+def test_counts_constant_on_each_interval(text):
+    from p3p_classify.research.family import parse_family
+    fam = family(text, lo=-3, hi=3)
+    assert fam.proven
+    _check_constant(fam, parse_family(text))
+
+
+@pytest.mark.parametrize("text", FAMILIES)
+def test_critical_values_solved_exactly(text):
+    from p3p_classify.research.family import parse_family
+    params = parse_family(text)
+    fam = family(text, lo=-3, hi=3)
+    for c in fam.critical:
+        if c.t.rational is not None and c.defined:
+            res = solve_point(tuple(f(c.t.rational) for f in params))
+            if res.infinite:
+                assert c.curve
+            else:
+                assert (len(res.solutions), res.n_real, res.n_complex) == (c.n_physical, c.n_real, c.n_complex)
+    # the intervals cover the range in increasing order, one critical value between neighbours
+    assert len(fam.intervals) == len(fam.critical) + 1
+    assert fam.intervals[0].lo.rational == -3 and fam.intervals[-1].hi.rational == 3
+
+
+def test_fischler_bolles_four_solutions():
+    fam = family("t,t,t,1,1", lo=1, hi=2)
+    assert fam.count_at("5/4") == {"n_physical": 4, "n_real": 4, "n_complex": 4}
+
+
+def test_irrational_critical_value_matches_a_rational_neighbourhood_of_the_number_field_route():
+    # camera on the axis above an isosceles triangle: irrational critical values; their counts come
+    # from Q(t0); a double solution there must show as fewer distinct solutions than on either side
+    fam = family(points=[(1, 0, 0), ("-1/2", "3/4", 0), ("-1/2", "-3/4", 0)], camera="0,0,t", lo=0, hi=2)
+    assert fam.proven and fam.critical
+    for left, c, right in zip(fam.intervals, fam.critical, fam.intervals[1:]):
+        assert c.t.rational is None or c.n_complex is not None
+        if "discriminant of the eliminant (solutions meet)" in c.reasons and c.n_complex is not None:
+            assert c.n_complex <= max(left.n_complex, right.n_complex)
+
+
+def test_number_field_route_agrees_with_engine_at_rationals():
+    rng = random.Random(3)
+    from p3p_classify.research.strata import SAMPLERS
+    from p3p_classify.research.numberfield import TXY
+    t, x, y = TXY.gens()
+    for name, sample in SAMPLERS.items():
+        for _ in range(4):
+            p, q, r, a, b = P = sample(rng)
+            res = solve_point(P)
+            got = count_solutions(NumberField.rational(0), (1 - a) * y ** 2 - a * x ** 2 - p * y + a * r * x * y + 1,
+                                  (1 - b) * x ** 2 - b * y ** 2 - q * x + b * r * x * y + 1, x * x + y * y - r * x * y)
+            if res.infinite:
+                assert got["curve"], name
+                continue
+            assert (got["n_complex"], got["n_real"], got["n_physical"]) == \
+                (res.n_complex, res.n_real, len(res.solutions)), (name, P)
+            assert got["multiplicities"] == sorted(pt.multiplicity for pt in res.points)
+
+
+def test_simplest_between():
+    assert simplest_between(fmpq(1, 3), fmpq(1, 2)) == fmpq(2, 5)
+    assert simplest_between(fmpq(-7, 2), fmpq(-3, 1)) == fmpq(-10, 3) or \
+        fmpq(-7, 2) < simplest_between(fmpq(-7, 2), fmpq(-3, 1)) < -3
+    assert simplest_between(fmpq(-1), fmpq(1)) == 0
+
+
+@pytest.mark.parametrize("kwargs, error, words", [
+    ({"params": "1,1,1,1,1"}, InputError, "constant"),
+    ({"params": "t,t,t,1"}, InputError, "expected 5"),
+    ({"params": "t,t,t,1,s"}, InputError, "only numbers"),
+    ({"params": "t,t,t,1,1/(t-t)"}, InputError, "zero"),
+    ({"params": "t,t,t,1,1", "lo": 2, "hi": 1}, InputError, "LO < HI"),
+    ({"points": [(0, 0, 0), (1, 1, 1), (2, 2, 2)], "camera": "t,0,1"}, GeometryError, "collinear"),
+    ({"points": [(0, 0, 0), (1, 0, 0), (0, 1, 0)], "camera": "1,2,3"}, InputError, "does not move"),
+])
+def test_bad_input(kwargs, error, words):
+    with pytest.raises(error, match=words):
+        family(**kwargs)
+
+
+def test_cli_json_shape():
+    out = run_cli("family", "--params", "t,t,t,1,1", "--range", "1", "2", "--json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    assert set(d) >= {"critical", "intervals"}
+    assert d["intervals"][0]["lo"] == "1" and d["intervals"][-1]["hi"] == "2"
+    assert {"t", "polynomial", "interval", "n_physical", "n_real", "components"} <= set(
+        family("t,t,t,1,1").to_dict()["critical"][0])
+
+
+def test_cli_errors_are_one_line():
+    out = run_cli("family", "--params", "1,1,1,1,1")
+    assert out.returncode == 2 and out.stderr.startswith("error:") and "Traceback" not in out.stderr
+    out = run_cli("family", "--params", "t,t,t,1,1", "--png", "/nonexistent/dir/x.png")
+    assert out.returncode == 2 and "does not exist" in out.stderr
