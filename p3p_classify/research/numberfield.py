@@ -387,3 +387,36 @@ def _sign_at_root(K, F, z, f) -> int:
             if not value.contains(0):
                 return 1 if value > 0 else -1
     raise PrecisionError("could not decide a sign at a root over a number field")
+
+
+def multiplicity_at(K: NumberField, P1, P2, x0, y0) -> int:
+    """Intersection multiplicity of P1 = P2 = 0 at the rational point (x0, y0) (0 if it is no solution).
+
+    With an admissible shear (see :func:`count_solutions`) the fibre over u0 = x0 + s y0 is the one
+    point (x0, y0), so the multiplicity is the order of u0 as a root of E = Res_y.
+    """
+    x0, y0 = fmpq(x0), fmpq(y0)
+    for s in SHEARS:
+        S1, S2 = _shear(P1, s), _shear(P2, s)
+        c1 = _y_coefficients(K, S1)
+        if 2 not in c1 or len(c1[2]) != 1 or any(k > 2 for k in c1):
+            continue
+        E = _in_u(K, S1.resultant(S2, "y"), 1)
+        if not E:
+            raise InternalError("multiplicity on a curve of solutions")
+        u0 = x0 + s * y0
+        # the fibre over u0 must be one point: another solution with the same u would share the root
+        c2 = _y_coefficients(K, S2)
+        z = [fmpq_poly([0])]
+        a2, b2 = c1[2][0], (c2.get(2) or z)[0]
+        A = _sub(K, _scale(K, a2, c2.get(1, [])), _scale(K, b2, c1.get(1, [])))
+        if not A or K.sign(sum((c * u0 ** i for i, c in enumerate(A)), fmpq_poly([0]))) == 0:
+            continue
+        order, f = 0, E
+        line = [K.reduce(fmpq_poly([-u0])), fmpq_poly([1])]
+        while True:
+            quotient, rest = _divmod(K, f, line)
+            if rest:
+                return order
+            order, f = order + 1, quotient
+    raise InternalError("no admissible shear for a multiplicity")

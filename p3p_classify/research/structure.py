@@ -1,0 +1,67 @@
+"""Multiplicity structure of a scene or a parameter point, decided exactly.
+
+For a parameter point the engine gives every solution with its multiplicity.  For a camera
+at a rational position O over rational world points A, B, C the cosines are irrational in
+general, so the solutions are counted on the rescaled system of :mod:`p3p_classify.research.family`
+(rational coefficients; the true pose is (xi, eta) = (1, 1)), and the position is located
+exactly: on the danger cylinder (squared distance to the axis equal to the circumradius
+squared, in rationals), on the circumcircle (in the plane and on the circle: a curve of
+solutions), and on a special generatrix (on the cylinder with a true solution of multiplicity 3).
+
+>>> s = camera_structure([(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)], ("3/5", "4/5", 2))
+>>> s["on_danger_cylinder"], s["true_multiplicity"]
+(True, 2)
+"""
+from __future__ import annotations
+
+from p3p_classify.errors import GeometryError
+from p3p_classify.exact import linalg as la
+from p3p_classify.exact.rationals import to_rational, to_rationals
+from p3p_classify.table.decomposition import PARAMETERS
+
+__all__ = ["point_structure", "camera_structure"]
+
+
+def point_structure(params) -> dict:
+    """Every solution at a rational parameter point with its multiplicity (the engine, exactly)."""
+    from p3p_classify.engine.solve import solve_point
+    res = solve_point(to_rationals(params, PARAMETERS))
+    physical = res.solutions
+    return {"components": list(res.components), "curve": bool(res.infinite), "curves": list(res.curves),
+            "n_complex": res.n_complex, "n_real": res.n_real, "n_physical": len(physical),
+            "solutions": [{"x": pt.digits(20)[0], "y": pt.digits(20)[1], "multiplicity": pt.multiplicity}
+                          for pt in physical],
+            "multiplicities": sorted(pt.multiplicity for pt in res.points)}
+
+
+def camera_structure(points, camera) -> dict:
+    """Where the camera O is relative to the danger cylinder and circumcircle of A, B, C, and the
+    multiplicities of the solutions (all exact)."""
+    from flint import fmpq_poly
+
+    from p3p_classify.geometry.scenes import circumcircle
+    from p3p_classify.research.family import RationalFunction, _camera_system
+    from p3p_classify.research.numberfield import NumberField, count_solutions, multiplicity_at
+    A, B, C = [tuple(to_rational(v, "world coordinate") for v in P) for P in points]
+    O = tuple(to_rational(v, "camera coordinate") for v in camera)
+    if O in (A, B, C):
+        raise GeometryError("the camera coincides with a world point")
+    centre, rho2, n = circumcircle(A, B, C) if la.cross(la.sub(B, A), la.sub(C, A)) != (0, 0, 0) else (None,) * 3
+    if centre is None:
+        raise GeometryError("A, B and C are collinear (or coincide): no triangle")
+    w = la.sub(O, centre)
+    height2 = la.dot(w, n) ** 2 / la.norm2(n)
+    axis2 = la.norm2(w) - height2
+    on_cylinder = axis2 == rho2
+    in_plane = height2 == 0
+    on_circle = on_cylinder and in_plane
+    system = _camera_system([A, B, C], [RationalFunction(fmpq_poly([c])) for c in O])
+    K = NumberField.rational(0)
+    counts = count_solutions(K, system.P1, system.P2, system.V)
+    out = {"on_danger_cylinder": on_cylinder, "on_circumcircle": on_circle, "coplanar_rays": in_plane,
+           "curve": counts["curve"], "n_complex": counts["n_complex"], "n_real": counts["n_real"],
+           "n_physical": counts["n_physical"], "multiplicities": counts["multiplicities"],
+           "physical_multiplicities": counts["physical_multiplicities"]}
+    out["true_multiplicity"] = None if counts["curve"] else multiplicity_at(K, system.P1, system.P2, 1, 1)
+    out["on_special_generatrix"] = bool(on_cylinder and not on_circle and (out["true_multiplicity"] or 0) >= 3)
+    return out
