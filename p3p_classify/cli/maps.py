@@ -6,37 +6,54 @@ import sys
 from p3p_classify.exact.rationals import InputError
 
 
+MAX_CELLS = 250_000      # about 1 ms and a few hundred bytes per cell: larger grids are refused
+
+
 def _fixed(text: str) -> dict:
     out = {}
     for part in filter(None, (s.strip() for s in text.split(","))):
         key, sep, value = part.partition("=")
         if not sep:
             raise InputError(f"--fixed expects NAME=VALUE pairs, got {part!r}")
-        out[key.strip()] = value.strip()
+        key = key.strip()
+        if key in out:
+            raise InputError(f"--fixed names {key!r} twice ({key}={out[key]} and {key}={value.strip()})")
+        out[key] = value.strip()
     return out
 
 
+def _size(text: str, axis: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise InputError(f"--{axis} N must be an integer, got {text!r}") from None
+    if n < 2:
+        raise InputError(f"--{axis} N must be at least 2, got {n}")
+    return n
+
+
 def cmd_map(ns) -> int:
+    from p3p_classify.cli.research import check_output_path, progress_bar, save_figure, write_text
+    from p3p_classify.errors import P3PError, exit_code
     from p3p_classify.research.maps import count_map
     try:
-        m = count_map(_fixed(ns.fixed), (ns.x[0], ns.x[1], ns.x[2], int(ns.x[3])),
-                      (ns.y[0], ns.y[1], ns.y[2], int(ns.y[3])), ns.count)
-    except (InputError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    text = m.to_csv()
-    if ns.output == "-":
-        sys.stdout.write(text)
-    else:
-        with open(ns.output, "w", encoding="utf-8") as fh:
-            fh.write(text)
-    if ns.png:
-        try:
+        check_output_path(ns.output, "-o")
+        check_output_path(ns.png, "--png")
+        nx, ny = _size(ns.x[3], "x"), _size(ns.y[3], "y")
+        if nx * ny > MAX_CELLS:
+            raise InputError(f"a {nx} x {ny} grid has {nx * ny} cells, more than the {MAX_CELLS} this command "
+                             "computes in one run (about 1 ms and a few hundred bytes of output each): "
+                             "split the range into several maps")
+        show = ns.progress == "always" or (ns.progress == "auto" and sys.stderr.isatty())
+        m = count_map(_fixed(ns.fixed), (ns.x[0], ns.x[1], ns.x[2], nx), (ns.y[0], ns.y[1], ns.y[2], ny), ns.count,
+                      progress=progress_bar(show))
+        write_text(ns.output, m.to_csv())
+        if ns.png:
             ax = m.plot()
-        except ImportError as e:
-            print(f"error: {e}", file=sys.stderr)
-            return 2
-        ax.figure.savefig(ns.png, dpi=120, bbox_inches="tight")
+            save_figure(ax.figure, ns.png)
+    except (P3PError, ValueError, ImportError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return exit_code(e) if isinstance(e, P3PError) else 2
     cells = len(m.x_values) * len(m.y_values)
     print(f"map: {cells} cells, counts {sorted({c for row in m.counts for c in row if c is not None})}, "
           f"{len(m.infinite)} on curves", file=sys.stderr)
@@ -54,4 +71,6 @@ def add_commands(sub) -> None:
     mp.add_argument("--count", choices=("physical", "real", "complex", "multiple"), default="physical")
     mp.add_argument("-o", "--output", default="-", help="CSV file (default: stdout)")
     mp.add_argument("--png", help="also draw the map (needs the plot extra: matplotlib)")
+    mp.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                    help="progress bar on stderr (auto: when stderr is a terminal)")
     mp.set_defaults(func=cmd_map)

@@ -97,9 +97,10 @@ def _cell(res, count: str):
     return sum(1 for pt in res.points if (pt.multiplicity or 1) >= 2)
 
 
-def count_map(base: dict, x_axis, y_axis, count: str = "physical") -> CountMap:
+def count_map(base: dict, x_axis, y_axis, count: str = "physical", progress=None) -> CountMap:
     """Exact counts over a grid.  ``base`` fixes the three other parameters;
-    ``x_axis`` / ``y_axis`` are (name, lo, hi, n) or (name, [values])."""
+    ``x_axis`` / ``y_axis`` are (name, lo, hi, n) or (name, [values]).  ``progress(done, total)``
+    is called after each row."""
     from p3p_classify.engine.solve import solve_point
     if count not in COUNTS:
         raise InputError(f"count must be one of {', '.join(COUNTS)}, got {count!r}")
@@ -130,4 +131,6 @@ def count_map(base: dict, x_axis, y_axis, count: str = "physical") -> CountMap:
                 out.infinite.append((x, y))
         out.counts.append(row)
         out.components.append(comps)
+        if progress:
+            progress(len(out.counts), len(yv))
     return out
