@@ -321,12 +321,15 @@ def short_isolating_interval(z: AlgebraicNumber) -> tuple:
         lo, hi = arb_interval(z.real_ball(max(prec, BASE_PREC)))
         width = max(hi - lo, fmpq(1, 2 ** prec))
         slo, shi = simplest_between(lo - width * 4, lo), simplest_between(hi, hi + width * 4)
-        def clear(w):
-            b = w.ball(max(prec, BASE_PREC))
-            return not b.imag.contains(0) or b.real < slo or b.real > shi
-        if all(clear(w) for w in others):
+        if all(_outside(w, slo, shi, max(prec, BASE_PREC)) for w in others):
             return slo, shi
         prec *= 2
+
+
+def _outside(w: AlgebraicNumber, lo: fmpq, hi: fmpq, prec: int) -> bool:
+    """True when w's ball proves w is not a real number in [lo, hi]."""
+    b = w.ball(prec)
+    return not b.imag.contains(0) or b.real < lo or b.real > hi
 
 
 def _rational_number(v: fmpq) -> AlgebraicNumber:
