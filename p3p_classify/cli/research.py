@@ -1,4 +1,4 @@
-"""Command line for the research tools: ``family``, ``catalogue`` (and the output checks ``map`` shares).
+"""Command line for the research tools: ``family``, ``camera-map``, ``catalogue`` (and the output checks ``map`` shares).
 
 Output paths are checked before any computation, and a failed write (a full disk, a
 closed pipe) prints an ``error:`` line instead of a traceback.
@@ -141,6 +141,28 @@ def _family_text(fam, digits: int) -> str:
     return "\n".join(lines) + "\n"
 
 
+# ---- camera-map ----------------------------------------------------------------------------------------
+
+def cmd_camera_map(ns) -> int:
+    from p3p_classify.research.camera_map import camera_map
+    try:
+        check_output_path(ns.output, "-o")
+        check_output_path(ns.png, "--png")
+        m = camera_map(_points(ns.points), ns.plane, ns.range[:2], ns.range[2:], ns.n, workers=ns.workers,
+                       progress=progress_bar(_wants_progress(ns)))
+        write_text(ns.output, m.to_csv())
+        if ns.png:
+            save_figure(m.plot().figure, ns.png)
+    except (P3PError, ImportError) as e:
+        return _fail(e)
+    from collections import Counter
+    status = Counter(r[4] for r in m.rows)
+    counts = sorted({r[3] for r in m.rows if r[3] is not None})
+    print(f"camera-map: {len(m.rows)} cells, counts {counts}, " + ", ".join(f"{v} {k}" for k, v in sorted(status.items())),
+          file=sys.stderr)
+    return 0
+
+
 # ---- catalogue ----------------------------------------------------------------------------------------
 
 def cmd_catalogue(ns) -> int:
@@ -171,6 +193,19 @@ def add_commands(sub) -> None:
     f.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                    help="progress bar on stderr (auto: when stderr is a terminal)")
     f.set_defaults(func=cmd_family)
+    cm = sub.add_parser("camera-map", help="exact physical counts for camera positions on a grid over a plane")
+    cm.add_argument("--points", required=True, metavar="AX,AY,AZ;BX,BY,BZ;CX,CY,CZ", help="world points A, B, C")
+    cm.add_argument("--plane", required=True, metavar="PLANE",
+                    help="'z=H' (u = X, v = Y), 'triangle' (the plane of A, B, C: origin A, u along B - A), "
+                         "or 'PX,PY,PZ;D1X,D1Y,D1Z;D2X,D2Y,D2Z' (a point and two directions)")
+    cm.add_argument("--range", required=True, nargs=4, metavar=("U0", "U1", "V0", "V1"))
+    cm.add_argument("--n", required=True, type=positive_int, help="grid points per side (N x N cells)")
+    cm.add_argument("-o", "--output", default="-", help="CSV file (default: stdout)")
+    cm.add_argument("--png", help="also draw the map (needs matplotlib)")
+    cm.add_argument("--workers", type=positive_int, default=1, help="processes (rows are spread over them)")
+    cm.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
+                    help="progress bar on stderr (auto: when stderr is a terminal)")
+    cm.set_defaults(func=cmd_camera_map)
     c = sub.add_parser("catalogue", help="the catalogue of strata: exact instances, components, rational scenes")
     c.add_argument("--json", action="store_true", help="print the catalogue records (JSON lines)")
     c.set_defaults(func=cmd_catalogue)
