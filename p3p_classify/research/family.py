@@ -421,7 +421,7 @@ def _borders(system: _System, notes: list) -> tuple[list, bool]:
     out = [(d, "pole of the parametrisation") for d in system.denominators if d.degree() > 0]
     t, x, y = TXY.gens()
     P1, P2, V = system.P1, system.P2, system.V
-    proven = False
+    groups = []
     for s in SHEARS:
         tt, u, yy = TUY.gens()
         S1 = P1.compose(tt, u - s * yy, yy, ctx=TUY)
@@ -445,16 +445,22 @@ def _borders(system: _System, notes: list) -> tuple[list, bool]:
         Amp = _TU.from_dict({(e[0], e[1]): v for e, v in Ay.to_dict().items()})
         if _degree(Ered.gcd(Amp), 1) > 0:
             continue
-        out.append((_in_t(c), "leading coefficient of the shear"))
-        out.append((_in_t(_lead(E2, 1, _TU)), "a solution goes to infinity or the solution set becomes a curve"))
+        group = [(_in_t(c), "leading coefficient of the shear"),
+                 (_in_t(_lead(E2, 1, _TU)), "a solution goes to infinity or the solution set becomes a curve")]
+        if _degree(Ered, 1) > 1:
+            group.append((_in_t(Ered.discriminant("u")), "discriminant of the eliminant (solutions meet)"))
         if _degree(Ered, 1) > 0:
-            out.append((_in_t(Ered.discriminant("u")) if _degree(Ered, 1) > 1 else fmpq_poly([1]),
-                        "discriminant of the eliminant (solutions meet)"))
-            out.append((_in_t(Ered.resultant(Amp, "u")), "two solutions over one projection"))
-        proven = True
-        break
+            group.append((_in_t(Ered.resultant(Amp, "u")), "two solutions over one projection"))
+        groups.append(group)
+        if len(groups) == 2:
+            break
+    proven = bool(groups)
     if not proven:
         notes.append("no admissible shear: the counts between critical values are not proven constant")
+    else:
+        # each shear's set is complete on its own, so their intersection is too (a t off it is off one
+        # of them, where the counts are locally constant): artefacts of one projection drop out
+        out.extend(_intersect_groups(groups))
     zero_x = [P.compose(t, TXY.from_dict({}), y) for P in (P1, P2)]
     zero_y = [P.compose(t, x, TXY.from_dict({})) for P in (P1, P2)]
     for polys in _common_root_border(zero_x[0], zero_x[1], 2, TXY):
@@ -465,6 +471,26 @@ def _borders(system: _System, notes: list) -> tuple[list, bool]:
     for polys in _common_root_border(R1, R2, 1, TXY):
         out.append((polys, "a solution passes through v = 0"))
     return out, proven
+
+
+def _factor_keys(group) -> dict:
+    keyed: dict = {}
+    for poly, reason in group:
+        if poly == 0 or poly.degree() <= 0:
+            continue
+        for f, _ in factor_over_q(poly):
+            key = tuple(int(c) for c in f.coeffs())
+            keyed.setdefault(key, (fmpq_poly(f), []))
+            if reason not in keyed[key][1]:
+                keyed[key][1].append(reason)
+    return keyed
+
+
+def _intersect_groups(groups) -> list:
+    """The irreducible factors common to every shear's border list, with their reasons (from the first)."""
+    keyed = [_factor_keys(g) for g in groups]
+    common = [k for k in keyed[0] if all(k in other for other in keyed[1:])]
+    return [(keyed[0][k][0], reason) for k in common for reason in keyed[0][k][1]]
 
 
 def simplest_between(lo: fmpq, hi: fmpq) -> fmpq:
