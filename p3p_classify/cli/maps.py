@@ -1,6 +1,7 @@
 """Command line for ``p3p-classify map``: an exact solution-count map as CSV (and optionally a PNG)."""
 from __future__ import annotations
 
+import json
 import sys
 
 from p3p_classify.exact.rationals import InputError
@@ -32,6 +33,26 @@ def _size(text: str, axis: str) -> int:
     return n
 
 
+def _slice(fixed: dict, x_name: str, y_name: str):
+    from p3p_classify.research.slices import parameter_slice
+    from p3p_classify.table.decomposition import PARAMETERS
+    if x_name not in PARAMETERS or y_name not in PARAMETERS or x_name == y_name:
+        raise InputError("the axes must be two different parameters of p, q, r, a, b")
+    missing = [k for k in PARAMETERS if k not in fixed and k not in (x_name, y_name)]
+    if missing:
+        raise InputError(f"--fixed must give {', '.join(missing)}")
+    return parameter_slice(fixed, x_name, y_name)
+
+
+def _border_list(slice_) -> list:
+    """The exact border curves with the axes' own names for X and Y."""
+    out = []
+    for item in slice_.to_list():
+        text = item["polynomial"].replace("X", "{X}").replace("Y", "{Y}")
+        out.append({**item, "polynomial": text.format(X=slice_.x_name, Y=slice_.y_name)})
+    return out
+
+
 def cmd_map(ns) -> int:
     from p3p_classify.cli.research import check_output_path, progress_bar, save_figure, write_text
     from p3p_classify.errors import P3PError, exit_code
@@ -44,12 +65,29 @@ def cmd_map(ns) -> int:
             raise InputError(f"a {nx} x {ny} grid has {nx * ny} cells, more than the {MAX_CELLS} this command "
                              "computes in one run (about 1 ms and a few hundred bytes of output each): "
                              "split the range into several maps")
+        check_output_path(ns.borders, "--borders")
         show = ns.progress == "always" or (ns.progress == "auto" and sys.stderr.isatty())
-        m = count_map(_fixed(ns.fixed), (ns.x[0], ns.x[1], ns.x[2], nx), (ns.y[0], ns.y[1], ns.y[2], ny), ns.count,
+        fixed = _fixed(ns.fixed)
+        slice_ = None
+        if ns.borders or ns.png or ns.partition:
+            slice_ = _slice(fixed, ns.x[0], ns.y[0])
+        if ns.borders:
+            write_text(ns.borders, json.dumps(_border_list(slice_), indent=2) + "\n")
+        if ns.partition:
+            from p3p_classify.research.slices import partition
+            cells = partition(slice_, ns.x[1:3], ns.y[1:3], progress=progress_bar(show))
+            write_text(ns.output, json.dumps({"x": ns.x[0], "y": ns.y[0], "fixed": fixed,
+                                              "borders": _border_list(slice_), "cells": cells}, indent=1) + "\n")
+            print(f"map: certified partition with {len(cells)} open cells, {len(slice_.borders)} border curves",
+                  file=sys.stderr)
+            return 0
+        m = count_map(fixed, (ns.x[0], ns.x[1], ns.x[2], nx), (ns.y[0], ns.y[1], ns.y[2], ny), ns.count,
                       progress=progress_bar(show))
         write_text(ns.output, m.to_csv())
         if ns.png:
+            from p3p_classify.research.slices import plot_borders
             ax = m.plot()
+            plot_borders(slice_, ax, (m.x_values[0], m.x_values[-1]), (m.y_values[0], m.y_values[-1]))
             save_figure(ax.figure, ns.png)
     except (P3PError, ValueError, ImportError) as e:
         print(f"error: {e}", file=sys.stderr)
@@ -71,6 +109,11 @@ def add_commands(sub) -> None:
     mp.add_argument("--count", choices=("physical", "real", "complex", "multiple"), default="physical")
     mp.add_argument("-o", "--output", default="-", help="CSV file (default: stdout)")
     mp.add_argument("--png", help="also draw the map (needs the plot extra: matplotlib)")
+    mp.add_argument("--borders", metavar="FILE.json",
+                    help="also write the exact border curves of the slice (polynomials in the two axes)")
+    mp.add_argument("--partition", action="store_true",
+                    help="instead of the grid, write (to -o, JSON) the certified partition: the open cells of "
+                         "constant count, each with an exact sample point and its counts")
     mp.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
     mp.set_defaults(func=cmd_map)

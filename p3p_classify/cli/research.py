@@ -152,7 +152,11 @@ def cmd_camera_map(ns) -> int:
                        progress=progress_bar(_wants_progress(ns)))
         write_text(ns.output, m.to_csv())
         if ns.png:
-            save_figure(m.plot().figure, ns.png)
+            from p3p_classify.research.slices import camera_slice, plot_borders
+            ax = m.plot()
+            plot_borders(camera_slice(m.points, m.plane), ax, (m.u_values[0], m.u_values[-1]),
+                         (m.v_values[0], m.v_values[-1]))
+            save_figure(ax.figure, ns.png)
     except (P3PError, ImportError) as e:
         return _fail(e)
     from collections import Counter
