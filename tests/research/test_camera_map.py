@@ -1,0 +1,73 @@
+"""camera-map: every cell's count is the exact count at the exact camera position (compared with the
+exact number-field route), the circumcircle and the danger cylinder are recognised exactly, bad input."""
+from __future__ import annotations
+
+import pytest
+from flint import fmpq
+
+from p3p_classify.errors import GeometryError, InputError
+from p3p_classify.exact import linalg as la
+from p3p_classify.research.camera_map import _exact_count, camera_map
+from tests.conftest import run_cli
+
+TRIANGLE = [(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)]
+
+
+def _exact(O):
+    A, B, C = [tuple(fmpq(v) if not isinstance(v, str) else fmpq(*map(int, v.split("/"))) for v in P)
+               for P in TRIANGLE]
+    c2 = la.norm2(la.sub(B, A))
+    a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+    vA, vB, vC = la.sub(A, O), la.sub(B, O), la.sub(C, O)
+    return _exact_count(a, b, la.norm2(vA), la.norm2(vB), la.norm2(vC), la.dot(vA, vB), la.dot(vB, vC),
+                        la.dot(vA, vC))
+
+
+@pytest.mark.parametrize("plane", ["z=1/2", "z=2", "0,0,1;1,0,1;0,1,1/2"])
+def test_every_cell_agrees_with_the_exact_route(plane):
+    m = camera_map(TRIANGLE, plane, (-2, 2), (-2, 2), 9)
+    for u, v, O, n, status in m.rows:
+        if status == "curve" or n is None:
+            continue
+        assert _exact(O)["n_physical"] == n, (u, v)
+
+
+def test_circumcircle_and_danger_cylinder_recognised():
+    # the unit circle is the circumcircle; (0, +-1), (+-1, 0) are on it; (1, 0, 0) is A itself
+    flat = {(r[0], r[1]): r for r in camera_map(TRIANGLE, "z=0", (-1, 1), (-1, 1), 3).rows}
+    assert flat[(fmpq(0), fmpq(1))][4] == "curve" and flat[(fmpq(0), fmpq(1))][3] is None
+    assert flat[(fmpq(1), fmpq(0))][4] == "border"           # the camera on the world point A
+    high = {(r[0], r[1]): r for r in camera_map(TRIANGLE, "z=1/2", (-1, 1), (-1, 1), 3).rows}
+    cell = high[(fmpq(0), fmpq(1))]
+    assert cell[4] == "border" and cell[3] == _exact(cell[2])["n_physical"]   # exact count on the cylinder
+    assert high[(fmpq(0), fmpq(0))][4] == "certified"
+
+
+def test_triangle_plane():
+    m = camera_map(TRIANGLE, "triangle", (-1, 1), (-1, 1), 5)
+    assert all(O[2] == 0 for _, _, O, _, _ in m.rows)
+
+
+@pytest.mark.parametrize("args, error, words", [
+    (([(0, 0, 0), (1, 1, 1), (2, 2, 2)], "z=1", (0, 1), (0, 1), 3), GeometryError, "collinear"),
+    ((TRIANGLE, "0,0,1;1,0,0;2,0,0", (0, 1), (0, 1), 3), InputError, "parallel"),
+    ((TRIANGLE, "z=1", (1, 1), (0, 1), 3), InputError, "no camera position"),
+    ((TRIANGLE, "z=1", (0, 1), (0, 1), 100000), InputError, "cells"),
+    ((TRIANGLE, "x+y", (0, 1), (0, 1), 3), InputError, "--plane"),
+])
+def test_bad_input(args, error, words):
+    with pytest.raises(error, match=words):
+        camera_map(*args)
+
+
+def test_cli_csv(tmp_path):
+    out = tmp_path / "m.csv"
+    res = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=1", "--range",
+                  "-1", "1", "-1", "1", "--n", "4", "-o", out, "--workers", "2")
+    assert res.returncode == 0, res.stderr
+    lines = out.read_text().splitlines()
+    assert lines[0] == "u,v,X,Y,Z,n_physical,status" and len(lines) == 17
+    assert all(line.split(",")[6] in ("certified", "border", "curve") for line in lines[1:])
+    res = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=1", "--range",
+                  "-1", "1", "-1", "1", "--n", "4", "-o", "/nonexistent/m.csv")
+    assert res.returncode == 2 and "does not exist" in res.stderr
