@@ -35,8 +35,9 @@ def test_partition_cells_have_constant_counts():
         roots = sorted((z for f, _ in s.borders if _univariate(f, 1, xs).degree() > 0
                         for z in _real_roots_between(_univariate(f, 1, xs), fmpq(1, 2), fmpq(1))),
                        key=lambda z: float(z))
-        below = max([arb_interval(z.real_ball(200))[1] for z in roots if compare_real(z, _rational_number(ys)) < 0] + [fmpq(1, 2)])
-        above = min([arb_interval(z.real_ball(200))[0] for z in roots if compare_real(z, _rational_number(ys)) > 0] + [fmpq(1)])
+        Ys = _rational_number(ys)
+        below = max([arb_interval(z.real_ball(200))[1] for z in roots if compare_real(z, Ys) < 0] + [fmpq(1, 2)])
+        above = min([arb_interval(z.real_ball(200))[0] for z in roots if compare_real(z, Ys) > 0] + [fmpq(1)])
         for k in (1, 2, 3):
             y = below + (above - below) * fmpq(k, 4)
             res = solve_point((fmpq(1, 2), fmpq(1, 3), fmpq(1, 5), xs, y))
