@@ -87,7 +87,7 @@ def _points(text: str):
 
 
 def cmd_family(ns) -> int:
-    from p3p_classify.research.family import family
+    from p3p_classify.research.families import family
     try:
         check_output_path(ns.png, "--png")
         lo, hi = (ns.range if ns.range else (None, None))
@@ -103,7 +103,7 @@ def cmd_family(ns) -> int:
         else:
             write_text("-", _family_text(fam, ns.digits))
         if ns.png:
-            from p3p_classify.research.family import plot_family
+            from p3p_classify.research.families import plot_family
             ax = plot_family(fam)
             save_figure(ax.figure, ns.png)
     except (P3PError, ImportError) as e:
@@ -144,7 +144,7 @@ def _family_text(fam, digits: int) -> str:
 # ---- camera-map ----------------------------------------------------------------------------------------
 
 def cmd_camera_map(ns) -> int:
-    from p3p_classify.research.camera_map import camera_map
+    from p3p_classify.research.camera_maps import camera_map
     try:
         check_output_path(ns.output, "-o")
         check_output_path(ns.png, "--png")

@@ -1,4 +1,15 @@
-"""Research tools beside the layers: exact stratum samplers and solution-count maps.
+"""Research tools beside the layers: exact families, camera-position maps, slices, multiplicity
+structure, the catalogue of strata, stratum samplers and solution-count maps.
 
 May import: any layer; nothing in the layers imports this package.
+
+The main entry points: :func:`family` (exact classification along a one-parameter family),
+:func:`camera_map` (exact counts for camera positions on a plane grid), :mod:`.catalogue`
+(``catalogue.load()``), :func:`camera_structure` / :func:`point_structure` (multiplicities).
 """
+from p3p_classify.research import catalogue
+from p3p_classify.research.camera_maps import camera_map
+from p3p_classify.research.families import family
+from p3p_classify.research.structure import camera_structure, point_structure
+
+__all__ = ["family", "camera_map", "catalogue", "camera_structure", "point_structure"]

@@ -2,7 +2,7 @@
 
 A slice is a parameter map (two of p, q, r, a, b vary as X, Y; the others fixed) or a camera map
 (the camera at origin + X e1 + Y e2 over A, B, C).  Its border curves are the two-variable
-analogue of :mod:`p3p_classify.research.family`: with P1, P2 (denominators cleared) and V in
+analogue of :mod:`p3p_classify.research.families`: with P1, P2 (denominators cleared) and V in
 Q[X, Y][x, y] and a shear u = x + s y, the curves are the zero sets of the shear's y^2
 coefficient, lc_u(E), disc_u(E_red), Res_u(E_red, A) (E = Res_y(P1, P2)), the eliminants of
 {P1, P2, x}, {P1, P2, y}, {P1, P2, V}, and (parameter maps) the table's conditions; each is
@@ -272,7 +272,7 @@ def _in_x(f) -> fmpq_poly:
 
 
 def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
-    from p3p_classify.research.family import _rational_number
+    from p3p_classify.research.families import _rational_number
     L, H = _rational_number(lo), _rational_number(hi)
     out = []
     for f, _ in factor_over_q(poly):
@@ -285,7 +285,7 @@ def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
 def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
     each with a rational sample point and its exact counts (see the module docstring)."""
-    from p3p_classify.research.family import _rational_number, _sample
+    from p3p_classify.research.families import _rational_number, _sample
     x0, x1 = (to_rational(v, "x range") for v in x_range)
     y0, y1 = (to_rational(v, "y range") for v in y_range)
     if not (x0 < x1 and y0 < y1):
@@ -340,7 +340,7 @@ def _count_at(sl: Slice, xs: fmpq, ys: fmpq) -> dict:
                 "n_real": None if res.infinite else res.n_real, "curve": bool(res.infinite),
                 "components": list(res.components)}
     from p3p_classify.geometry.scenes import circumcircle
-    from p3p_classify.research.camera_map import count_cell
+    from p3p_classify.research.camera_maps import count_cell
     origin, e1, e2 = sl.plane
     O = tuple(o + xs * d1 + ys * d2 for o, d1, d2 in zip(origin, e1, e2))
     n, status = count_cell(sl.points, O, circumcircle(*sl.points))

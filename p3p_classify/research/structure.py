@@ -2,7 +2,7 @@
 
 For a parameter point the engine gives every solution with its multiplicity.  For a camera
 at a rational position O over rational world points A, B, C the cosines are irrational in
-general, so the solutions are counted on the rescaled system of :mod:`p3p_classify.research.family`
+general, so the solutions are counted on the rescaled system of :mod:`p3p_classify.research.families`
 (rational coefficients; the true pose is (xi, eta) = (1, 1)), and the position is located
 exactly: on the danger cylinder (squared distance to the axis equal to the circumradius
 squared, in rationals), on the circumcircle (in the plane and on the circle: a curve of
@@ -40,7 +40,7 @@ def camera_structure(points, camera) -> dict:
     from flint import fmpq_poly
 
     from p3p_classify.geometry.scenes import circumcircle
-    from p3p_classify.research.family import RationalFunction, _camera_system
+    from p3p_classify.research.families import RationalFunction, _camera_system
     from p3p_classify.research.numberfield import NumberField, count_solutions, multiplicity_at
     A, B, C = [tuple(to_rational(v, "world coordinate") for v in P) for P in points]
     O = tuple(to_rational(v, "camera coordinate") for v in camera)

@@ -7,7 +7,7 @@ from flint import fmpq
 
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
-from p3p_classify.research.camera_map import _exact_count, camera_map
+from p3p_classify.research.camera_maps import _exact_count, camera_map
 from tests.conftest import run_cli
 
 TRIANGLE = [(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)]

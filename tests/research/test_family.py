@@ -10,7 +10,7 @@ from flint import fmpq
 
 from p3p_classify.engine.solve import solve_point
 from p3p_classify.errors import GeometryError, InputError
-from p3p_classify.research.family import family, simplest_between
+from p3p_classify.research.families import family, simplest_between
 from p3p_classify.research.numberfield import NumberField, count_solutions
 from tests.conftest import run_cli
 
@@ -46,7 +46,7 @@ FAMILIES = ["t,t,t,1,1", "t,1/2,1/3,1,1", "1/2,t,t,t,1/2", "t,1,t,1,(t^2+1)/2", 
 
 @pytest.mark.parametrize("text", FAMILIES)
 def test_counts_constant_on_each_interval(text):
-    from p3p_classify.research.family import parse_family
+    from p3p_classify.research.families import parse_family
     fam = family(text, lo=-3, hi=3)
     assert fam.proven
     _check_constant(fam, parse_family(text))
@@ -54,7 +54,7 @@ def test_counts_constant_on_each_interval(text):
 
 @pytest.mark.parametrize("text", FAMILIES)
 def test_critical_values_solved_exactly(text):
-    from p3p_classify.research.family import parse_family
+    from p3p_classify.research.families import parse_family
     params = parse_family(text)
     fam = family(text, lo=-3, hi=3)
     for c in fam.critical:

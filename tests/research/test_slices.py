@@ -27,7 +27,7 @@ def test_partition_cells_have_constant_counts():
     s = parameter_slice(FIXED, "a", "b")
     cells = partition(s, ("1/2", 1), ("1/2", 1))
     assert cells
-    from p3p_classify.research.family import _rational_number
+    from p3p_classify.research.families import _rational_number
     from p3p_classify.exact.algebraic import arb_interval, compare_real
     for c in cells[::5]:
         xs, ys = (fmpq(*map(int, (v.split("/") + ["1"])[:2])) for v in c["sample"])

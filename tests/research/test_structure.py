@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from p3p_classify.errors import GeometryError
-from p3p_classify.research.family import family
+from p3p_classify.research.families import family
 from p3p_classify.research.structure import camera_structure, point_structure
 
 # a triangle inscribed in the unit circle (rational points), so the danger cylinder is x^2 + y^2 = 1

@@ -5,7 +5,7 @@ The camera O of a cell is a rational point; the cosines of its rays are irration
 so a cell is never solved from rounded cosines.  Instead, with d_A = |O - A| etc. and the
 rescaled unknowns xi = x d_C/d_A, eta = y d_C/d_B (a positive rescaling, so "physical" is
 unchanged), d_C^2 p1 and d_C^2 p2 have rational coefficients (see
-:mod:`p3p_classify.research.family`), and so does the quartic Res_eta in xi.  Each cell:
+:mod:`p3p_classify.research.families`), and so does the quartic Res_eta in xi.  Each cell:
 
 * ``curve``: O is exactly on the circumcircle of A, B, C (decided in rationals): a curve of solutions;
 * ``certified``: the quartic's real roots are certified simple by interval Newton
