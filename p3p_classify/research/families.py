@@ -29,9 +29,11 @@ Every interval's count is then computed exactly at one rational sample.  At a cr
 t0 (an algebraic number) the counts are computed exactly over Q(t0) by
 :mod:`p3p_classify.research.numberfield`.
 
->>> fam = family(params="t,t,t,1,1", lo="1", hi="3/2")
->>> [(str(c.t_digits(6)), c.n_physical) for c in fam.critical][:2]
-[('1.00000', 2), ('1.20000', 3)]
+>>> fam = family(params="t,t,t,1,1", lo=0, hi=2)       # a camera on the axis of an equilateral triangle
+>>> [(c.t_digits(6), c.n_physical) for c in fam.critical]
+[('1', 1)]
+>>> [(iv.sample, iv.n_physical) for iv in fam.intervals]
+[(1/2, 1), (3/2, 4)]
 """
 from __future__ import annotations
 
