@@ -392,7 +392,76 @@ def _camera_system(points, camera) -> _System:
     # coplanar rays: G = p^2 + q^2 + r^2 - p q r - 4 is rational in t; its numerator times dA dB dC
     G = 4 * gBC ** 2 * dA + 4 * gAC ** 2 * dB + 4 * gAB ** 2 * dC - 8 * gAB * gBC * gAC - 4 * dA * dB * dC
     sys_.coplanar = _in_t(G)
+    sys_.products = tuple(_in_t(2 * g) for g in (gBC, gAC, gAB))      # 2 f_B.f_C, 2 f_A.f_C, 2 f_A.f_B
+    sys_.norms = tuple(sys_.distances)
+    sys_.sides = (a, b)
     return sys_
+
+
+def _conjugate_product(terms: dict, norms) -> fmpq_poly:
+    """The product of an element of Q[t](sqrt N_A, sqrt N_B, sqrt N_C) over its sign conjugates.
+
+    ``terms`` maps (e_A, e_B, e_C) in {0,1}^3 to fmpq_poly coefficients of the radical products.  The
+    product is in Q[t] and vanishes wherever the element does (one of its factors is the element).
+    """
+    current = dict(terms)
+    for axis in range(3):
+        def mul(u, v):
+            out: dict = {}
+            for eu, cu in u.items():
+                for ev, cv in v.items():
+                    e = tuple(x + y for x, y in zip(eu, ev))
+                    c = cu * cv
+                    e = list(e)
+                    for k in range(3):          # sqrt(N_k)^2 = N_k
+                        if e[k] == 2:
+                            e[k] = 0
+                            c = c * norms[k]
+                    e = tuple(e)
+                    out[e] = out.get(e, fmpq_poly([0])) + c
+            return out
+        X = {e: c for e, c in current.items() if e[axis] == 0}
+        Y = {tuple(0 if k == axis else x for k, x in enumerate(e)): c for e, c in current.items() if e[axis] == 1}
+        XX, YY = mul(X, X), mul(Y, Y)
+        current = {e: XX.get(e, fmpq_poly([0])) - norms[axis] * YY.get(e, fmpq_poly([0]))
+                   for e in set(XX) | set(YY)}
+    return current.get((0, 0, 0), fmpq_poly([0]))
+
+
+def _camera_condition_norms(system) -> dict:
+    """name -> the conjugate product (in Q[t]) of each table condition along a camera family."""
+    from p3p_classify.table.polynomials import full_polynomial
+    P, Q, R = system.products
+    NA, NB, NC = system.norms
+    a, b = system.sides
+    out = {}
+    for name in _USED_CONDITIONS:
+        poly = full_polynomial(name)
+        d = max((sum(e[:3]) for e in poly.to_dict()), default=0)
+        terms: dict = {}
+        for exps, coeff in poly.to_dict().items():
+            i, j, k, ea, eb = exps[:5]
+            # p = P / sqrt(NB NC) etc.; times (NA NB NC)^d the powers of sqrt N are 2d - (j+k), ...
+            powers = (2 * d - (j + k), 2 * d - (i + k), 2 * d - (i + j))
+            c = fmpq_poly([fmpq(int(coeff)) * a ** ea * b ** eb]) * P ** i * Q ** j * R ** k
+            for N, e in zip((NA, NB, NC), powers):
+                c = c * N ** (e // 2)
+            key = tuple(e % 2 for e in powers)
+            terms[key] = terms.get(key, fmpq_poly([0])) + c
+        out[name] = _conjugate_product({e: c for e, c in terms.items() if c != 0}, (NA, NB, NC))
+    return out
+
+
+def _camera_components(system, t: fmpq) -> list:
+    """The applying components with the camera at O(t), t rational (exact, over the radicals of the norms)."""
+    from p3p_classify.engine.classify import applying_sets
+    from p3p_classify.geometry.scenes import exact_vanishing
+    a, b = system.sides
+    zero = set(exact_vanishing(tuple(c(t) for c in system.products), tuple(n(t) for n in system.norms), a, b,
+                               names=_USED_CONDITIONS))
+    values = dict.fromkeys(CONDITIONS, 1)
+    values.update({n: 0 for n in zero})
+    return sorted({ts.component for ts in applying_sets(values)})
 
 
 # the conditions that some triangular set tests: only their zeros change the applying components
@@ -568,6 +637,15 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
         description = "camera O(t) = (" + ", ".join(str(f) for f in fns) + ") over A, B, C = " + \
             "; ".join(",".join(str(v) for v in P) for P in pts)
         extra = [(d, "the camera meets a world point") for d in system.distances]
+        from p3p_classify.table.polynomials import full_polynomial
+        for name, norm in _camera_condition_norms(system).items():
+            if norm == 0 and all(not any(e[:3]) for e in full_polynomial(name).to_dict()):
+                identically_zero.append(name)          # a condition on a, b alone: constant along the path
+            elif norm == 0:
+                notes.append(f"condition {name} (or one of its sign conjugates) vanishes for every t: "
+                             "its zeros are not among the borders")
+            elif norm.degree() > 0:
+                extra.append((norm, f"condition {name} = 0 (the applying components change)"))
         if system.coplanar != 0:
             extra.append((system.coplanar, "the rays become coplanar (camera in the plane of A, B, C)"))
         else:
@@ -648,7 +726,9 @@ def _at_rational(system: _System, t: fmpq) -> dict:
                 "multiplicities": None if res.infinite else sorted(pt.multiplicity for pt in res.points)}
     if any(d(t) == 0 for d in system.distances):
         return {"n_physical": None, "n_real": None, "n_complex": None, "curve": False, "defined": False}
-    return dict(count_solutions(NumberField.rational(t), system.P1, system.P2, system.V))
+    counts = dict(count_solutions(NumberField.rational(t), system.P1, system.P2, system.V))
+    counts["components"] = _camera_components(system, t)
+    return counts
 
 
 def _at_critical(system: _System, z: AlgebraicNumber, reasons, identically_zero) -> Critical:

@@ -140,3 +140,27 @@ def test_cli_errors_are_one_line():
     assert out.returncode == 2 and out.stderr.startswith("error:") and "Traceback" not in out.stderr
     out = run_cli("family", "--params", "t,t,t,1,1", "--png", "/nonexistent/dir/x.png")
     assert out.returncode == 2 and "does not exist" in out.stderr
+
+
+CAMERA_PATHS = [("t,0,1", 0, 2), ("0,0,t", "1/10", 3), ("t,t/2,1/2", -2, 2)]
+
+
+@pytest.mark.parametrize("path, lo, hi", CAMERA_PATHS)
+def test_camera_family_constant_on_each_interval(path, lo, hi):
+    # the physical count at three rationals of each interval, by the camera map's certified quartic
+    # route (independent of the number-field route that the family uses), and the components
+    from p3p_classify.geometry.scenes import circumcircle
+    from p3p_classify.research.camera_maps import count_cell
+    from p3p_classify.research.families import _camera_components, _camera_system, parse_family
+    points = [(fmpq(1), fmpq(0), fmpq(0)), (fmpq(-3, 5), fmpq(4, 5), fmpq(0)), (fmpq(-3, 5), fmpq(-4, 5), fmpq(0))]
+    fam = family(points=points, camera=path, lo=lo, hi=hi)
+    assert fam.proven
+    curve = parse_family(path, 3, "XYZ")
+    system = _camera_system(points, curve)
+    for iv in fam.intervals:
+        for t in _inner_rationals(fam, iv):
+            O = tuple(c(t) for c in curve)
+            n, status = count_cell(points, O, circumcircle(*points))
+            if status == "certified":
+                assert n == iv.n_physical, (path, str(t))
+            assert _camera_components(system, t) == iv.components, (path, str(t))
