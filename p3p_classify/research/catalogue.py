@@ -68,8 +68,7 @@ def _record(stratum: str, sampler, kind: str | None) -> dict:
     if kind is not None:
         sc = generate(kind, random.Random(0))
         scene = {"world": sc["world"][:3], "bearings": sc["bearings"][:3]}
-        realizable = tuple(fmpq(*map(int, sc["truth"]["params"][k].split("/"))) if "/" in sc["truth"]["params"][k]
-                           else fmpq(int(sc["truth"]["params"][k])) for k in PARAMETERS)
+        realizable = _params_of(sc)
     rec["reached"] = realizable is not None
     instance = realizable if realizable is not None else first
     rec.update(_instance(instance) if instance is not None else {"params": None})
@@ -86,8 +85,69 @@ def _record(stratum: str, sampler, kind: str | None) -> dict:
     return rec
 
 
+SET_DRAWS = 800          # draws per sampler when collecting the combinations of applying sets
+
+
+def _set_records() -> list[dict]:
+    """One record per combination of applying triangular sets (a stratum of the table, or an intersection
+    of strata where several sets apply at once) that the samplers reach, plus every set they miss."""
+    from p3p_classify.engine.classify import classify_point
+    from p3p_classify.engine.physical import realizability
+    from p3p_classify.geometry.generator import KINDS, UNREACHABLE, generate
+    from p3p_classify.research.strata import SAMPLERS
+    from p3p_classify.table.decomposition import TABLE
+    rng = random.Random(20261216)
+    found: dict = {}
+    failed: dict = {}
+    for name, sampler in SAMPLERS.items():
+        for _ in range(SET_DRAWS):
+            params = sampler(rng)
+            cls = classify_point(params)
+            key = tuple(cls.sets)
+            rep = realizability(params, cls.values)
+            if key not in found or (rep["realizable"] and not found[key][1]):
+                found[key] = (params, rep["realizable"])
+            if not rep["realizable"]:
+                failed.setdefault(key, set()).update(rep["failed"])
+    scenes = {}
+    for kind in KINDS:
+        sc = generate(kind, random.Random(0))
+        key = tuple(classify_point(_params_of(sc)).sets)
+        scenes.setdefault(key, (kind, sc))
+    rows = []
+    for key in sorted(found, key=lambda k: [int(n[2:]) for n in k]):
+        params, real = found[key]
+        if key in scenes:
+            kind, sc = scenes[key]
+            params, real = _params_of(sc), True
+        rec = {"stratum": "sets " + "+".join(key), "generator_kind": scenes[key][0] if key in scenes else None,
+               "reached": bool(real)}
+        rec.update(_instance(params))
+        rec["rational_scene"] = ({"world": scenes[key][1]["world"][:3], "bearings": scenes[key][1]["bearings"][:3]}
+                                 if key in scenes else None)
+        why = next((r for k, r in UNREACHABLE.items() if all(n in k for n in key)), None) or next(
+            (r for k, r in UNREACHABLE.items() if any(n in k for n in key) and "not a scene" in r), None)
+        rec["rational_scene_reason"] = None if key in scenes else (
+            why or ("no real scene reaches these sets" if not real else
+                    "real scenes exist; the scene generator has no rational construction for these sets"))
+        rec["unreachable_reason"] = None if real else (
+            why or "no realizable instance among the draws; they fail: " + ", ".join(sorted(failed.get(key, ()))))
+        rows.append(rec)
+    missing = [ts.name for ts in TABLE if not any(ts.name in key for key in found)]
+    for name in missing:
+        rows.append({"stratum": "sets " + name, "generator_kind": None, "reached": False, "params": None,
+                     "rational_scene": None, "rational_scene_reason": "no sampler instance",
+                     "unreachable_reason": "no sampler reaches this set"})
+    return rows
+
+
+def _params_of(sc) -> tuple:
+    return tuple(fmpq(*map(int, (sc["truth"]["params"][k].split("/") + ["1"])[:2])) for k in PARAMETERS)
+
+
 def build() -> list[dict]:
-    """Recompute every record (deterministic: fixed seeds)."""
+    """Recompute every record (deterministic: fixed seeds): one per sampler stratum and generator kind,
+    then one per combination of applying triangular sets."""
     from p3p_classify.geometry.generator import KINDS
     from p3p_classify.research.strata import SAMPLERS
     rows = []
@@ -96,7 +156,7 @@ def build() -> list[dict]:
     for kind in KINDS:
         if kind not in SAMPLERS:
             rows.append(_record(kind, None, kind))
-    return rows
+    return rows + _set_records()
 
 
 def dumps(rows) -> str:
