@@ -99,7 +99,7 @@ def _set_records() -> list[dict]:
     rng = random.Random(20261216)
     found: dict = {}
     failed: dict = {}
-    for name, sampler in SAMPLERS.items():
+    for sampler in SAMPLERS.values():
         for _ in range(SET_DRAWS):
             params = sampler(rng)
             cls = classify_point(params)

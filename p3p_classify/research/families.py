@@ -362,7 +362,7 @@ def _parameter_system(fns) -> _System:
     # D^2 p1 and D^2 p2 (each term has at most two parameters)
     P1 = (Dm * Dm - Dm * A) * y ** 2 - Dm * A * x ** 2 - Dm * P * y + A * R * x * y + Dm * Dm
     P2 = (Dm * Dm - Dm * B) * x ** 2 - Dm * B * y ** 2 - Dm * Q * x + B * R * x * y + Dm * Dm
-    V = Dm * x ** 2 + Dm * y ** 2 - R * x * y
+    V = Dm * (Dm * x ** 2 + Dm * y ** 2 - R * x * y)      # D^2 v: the sign of v for every t
     return _System("parameters", P1, P2, V, [f.den for f in fns], params=fns)
 
 

@@ -164,3 +164,38 @@ def test_camera_family_constant_on_each_interval(path, lo, hi):
             if status == "certified":
                 assert n == iv.n_physical, (path, str(t))
             assert _camera_components(system, t) == iv.components, (path, str(t))
+
+
+@pytest.mark.parametrize("text", FAMILIES + ["1/t,1,1,1,1", "(t-1)/(t+1),1/2,t,1,1"])
+def test_counts_at_component_only_critical_values_match_the_neighbours(text):
+    # where only a condition of the table vanishes, no count border does, so the counts are locally
+    # constant there: the number-field route at an (often irrational) t0 must give the neighbours' counts
+    fam = family(text, lo=-3, hi=3)
+    checked = 0
+    for left, c, right in zip(fam.intervals, fam.critical, fam.intervals[1:]):
+        if c.defined and all(r.startswith("condition ") for r in c.reasons):
+            for side in (left, right):
+                assert (c.n_physical, c.n_real, c.n_complex) == (side.n_physical, side.n_real, side.n_complex), \
+                    (text, c.t.digits(10))
+            checked += 1
+    assert checked or not fam.critical
+
+
+@pytest.mark.parametrize("text", ["1/t,1,1,1,1", "(t-1)/(t+1),1/2,t,1,1", "t,t,t,1/(t-2),1", "t,1/2,1/3,1/t,1/t"])
+def test_family_system_counts_agree_with_the_engine(text):
+    # the family's own system (denominators cleared, some negative) counted by the number-field route
+    # at rational t, against the engine at the same parameters
+    from p3p_classify.research.families import _parameter_system, parse_family
+    fns = parse_family(text)
+    system = _parameter_system(fns)
+    for t in (fmpq(-7, 2), fmpq(-3, 2), fmpq(-1, 3), fmpq(1, 3), fmpq(5, 4), fmpq(5, 2)):
+        point = tuple(f(t) for f in fns)
+        if any(v is None for v in point):
+            continue
+        res = solve_point(point)
+        got = count_solutions(NumberField.rational(t), system.P1, system.P2, system.V)
+        if res.infinite:
+            assert got["curve"]
+            continue
+        assert (got["n_physical"], got["n_real"], got["n_complex"]) == \
+            (len(res.solutions), res.n_real, res.n_complex), (text, str(t))
