@@ -52,7 +52,7 @@ def test_no_public_name_is_also_a_submodule():
                                          if m.ispkg]:
         pkg = importlib.import_module(pkg_name)
         subs = {m.name for m in pkgutil.iter_modules(getattr(pkg, "__path__", []))}
-        clash = subs & set(getattr(pkg, "__all__", ()))
+        clash = {n for n in subs & set(getattr(pkg, "__all__", ())) if not inspect.ismodule(getattr(pkg, n))}
         assert clash == KNOWN_CLASHES.get(pkg_name, set()), (pkg_name, clash)
 
 

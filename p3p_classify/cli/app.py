@@ -98,13 +98,15 @@ def _curve_lines(curves) -> list[str]:
 
 
 def _realizable_line(rep: dict) -> str:
-    failed = [k for k in rep.get("failed", []) if k != "seed_I0_nonzero"]     # not a scene condition
+    """``realizable`` in words; reads the record with or without ``has_physical_solution``."""
     if rep.get("realizable"):
-        text = "yes, some real scene has these parameters"
-    else:
-        text = "no real scene has these parameters; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in failed)
-    if "has_physical_solution" in rep:
-        text += "; " + ("a physical solution exists" if rep["has_physical_solution"] else "no physical solution")
+        return "yes, some real scene has these parameters"
+    failed = [k for k in rep.get("failed", []) if k != "seed_I0_nonzero"]     # not a scene condition
+    text = "no real scene has these parameters"
+    if failed:
+        text += "; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in failed)
+    if rep.get("has_physical_solution") is False:
+        text += "; no physical solution"
     return text
 
 

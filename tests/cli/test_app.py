@@ -201,9 +201,12 @@ def test_text_mode_reads_both_record_shapes():
            "realizable": {"realizable": True, "angle_conditions": True, "has_physical_solution": True, "failed": []}}
     text = solve_text(new, shown)
     assert "x + y + 1 = 0, a curve of solutions: no physical point" in text
-    assert "realizable      yes, some real scene has these parameters; a physical solution exists" in text
+    assert "realizable      yes, some real scene has these parameters\n" in text
     old = {**d, "curves": ["x + y + 1"], "realizable": {**d["realizable"], "failed": ["seed_I0_nonzero"]}}
     text = solve_text(old, shown)
     assert "x + y + 1 = 0, a curve of solutions" in text and "seed" not in text.split("realizable")[1].split("\n")[0]
     bad = {**new, "realizable": {"realizable": False, "failed": ["triangle_inequalities", "some_new_condition"]}}
     assert "it fails: the sides sqrt(a), sqrt(b), 1 form a triangle; some_new_condition" in solve_text(bad, shown)
+    none = {**new, "realizable": {"realizable": False, "angle_conditions": True, "has_physical_solution": False,
+                                  "failed": []}}
+    assert "realizable      no real scene has these parameters; no physical solution\n" in solve_text(none, shown)
