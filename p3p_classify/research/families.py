@@ -40,19 +40,19 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cmp_to_key
 
-from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
+from flint import acb, fmpq, fmpq_poly, fmpz_poly
 
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, compare_real, factor_over_q, roots_of
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.research.expressions import RationalFunction, parse_expression, parse_family
-from p3p_classify.research.numberfield import SHEARS, TUY, TXY, NumberField, count_solutions
+from p3p_classify.research.borders import border_groups
+from p3p_classify.research.numberfield import TXY, NumberField, count_solutions
 from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE
 
 __all__ = ["RationalFunction", "parse_family", "family", "Family", "Critical", "Interval", "simplest_between"]
 
-_TU = fmpq_mpoly_ctx.get(("t", "u"), "lex")
 
 
 # ---- polynomials over Q[t] ---------------------------------------------------------------------------
@@ -72,40 +72,6 @@ def _in_t(mp) -> fmpq_poly:
             raise ValueError("polynomial depends on more than t")
         dense[e[0]] = c
     return fmpq_poly(dense)
-
-
-def _coefficient_in(mp, var: int, k: int, ctx):
-    """The coefficient of var^k as an mpoly of the same context."""
-    return ctx.from_dict({e[:var] + (0,) + e[var + 1:]: c for e, c in mp.to_dict().items() if e[var] == k})
-
-
-def _degree(mp, var: int) -> int:
-    return max((e[var] for e in mp.to_dict()), default=-1)
-
-
-def _lead(mp, var: int, ctx):
-    return _coefficient_in(mp, var, _degree(mp, var), ctx)
-
-
-def _common_root_border(f, g, var: int, ctx) -> list:
-    """Polynomials in t whose real roots include every t where f, g (in ctx, free of the third
-    variable) gain a common root in ``var`` beyond the ones they share identically."""
-    G = f.gcd(g)
-    if _degree(G, var) <= 0:
-        res = f.resultant(g, ctx.names()[var])
-        return [_in_t(res)] if res != 0 else []
-    k1, k2 = f / G, g / G
-    out = [_in_t(_lead(G, var, ctx)) if _free_of_others(_lead(G, var, ctx)) else None]
-    res = k1.resultant(k2, ctx.names()[var]) if _degree(k1, var) > 0 and _degree(k2, var) > 0 else None
-    out.append(_in_t(res) if res is not None and res != 0 else None)
-    for k in (k1, k2):
-        lead = _lead(k, var, ctx)
-        out.append(_in_t(lead) if _free_of_others(lead) else None)
-    return [p for p in out if p is not None]
-
-
-def _free_of_others(mp) -> bool:
-    return all(not any(e[1:]) for e in mp.to_dict())
 
 
 # ---- the family ------------------------------------------------------------------------------------
@@ -361,60 +327,23 @@ def _condition_polynomials(fns):
 
 
 def _borders(system: _System, notes: list) -> tuple[list, bool]:
-    """(list of (polynomial in t, reason)), proven."""
+    """([(polynomial in t, reason)], proven): the borders of :mod:`p3p_classify.research.borders` in t.
+
+    Each admissible projection's list is complete on its own, so their intersection is too (a t off it
+    is off one of them, where the counts are locally constant): projection artefacts drop out.
+    """
     out = [(d, "pole of the parametrisation") for d in system.denominators if d.degree() > 0]
-    t, x, y = TXY.gens()
-    P1, P2, V = system.P1, system.P2, system.V
-    groups = []
-    for s in SHEARS:
-        tt, u, yy = TUY.gens()
-        S1 = P1.compose(tt, u - s * yy, yy, ctx=TUY)
-        S2 = P2.compose(tt, u - s * yy, yy, ctx=TUY)
-        c = _coefficient_in(S1, 2, 2, TUY)
-        if c == 0 or not _free_of_others(c) or _degree(S1, 2) != 2:
-            continue
-        E = S1.resultant(S2, "y")
-        if E == 0:
-            notes.append("the solution set is a curve for every t (P1 and P2 share a factor): "
-                         "only the poles and the table's conditions are borders")
-            return out, False
-        E2 = _TU.from_dict({(e[0], e[1]): v for e, v in E.to_dict().items()})
-        _, sqf = E2.factor_squarefree()
-        Ered = _TU.from_dict({(0, 0): 1})
-        for f, _ in sqf:
-            if _degree(f, 1) > 0:
-                Ered = Ered * f
-        a2, b2 = c, _coefficient_in(S2, 2, 2, TUY)
-        Ay = a2 * _coefficient_in(S2, 2, 1, TUY) - b2 * _coefficient_in(S1, 2, 1, TUY)
-        Amp = _TU.from_dict({(e[0], e[1]): v for e, v in Ay.to_dict().items()})
-        if _degree(Ered.gcd(Amp), 1) > 0:
-            continue
-        group = [(_in_t(c), "leading coefficient of the shear"),
-                 (_in_t(_lead(E2, 1, _TU)), "a solution goes to infinity or the solution set becomes a curve")]
-        if _degree(Ered, 1) > 1:
-            group.append((_in_t(Ered.discriminant("u")), "discriminant of the eliminant (solutions meet)"))
-        if _degree(Ered, 1) > 0:
-            group.append((_in_t(Ered.resultant(Amp, "u")), "two solutions over one projection"))
-        groups.append(group)
-        if len(groups) == 2:
-            break
-    proven = bool(groups)
-    if not proven:
+    groups, common, curve = border_groups(system.P1, system.P2, system.V, ("t",))
+    if curve:
+        notes.append("the solution set is a curve for every t (P1 and P2 share a factor): "
+                     "only the poles and the table's conditions are borders")
+        return out, False
+    if not groups:
         notes.append("no admissible shear: the counts between critical values are not proven constant")
     else:
-        # each shear's set is complete on its own, so their intersection is too (a t off it is off one
-        # of them, where the counts are locally constant): artefacts of one projection drop out
-        out.extend(_intersect_groups(groups))
-    zero_x = [P.compose(t, TXY.from_dict({}), y) for P in (P1, P2)]
-    zero_y = [P.compose(t, x, TXY.from_dict({})) for P in (P1, P2)]
-    for polys in _common_root_border(zero_x[0], zero_x[1], 2, TXY):
-        out.append((polys, "a solution passes through x = 0"))
-    for polys in _common_root_border(zero_y[0], zero_y[1], 1, TXY):
-        out.append((polys, "a solution passes through y = 0"))
-    R1, R2 = P1.resultant(V, "y"), P2.resultant(V, "y")
-    for polys in _common_root_border(R1, R2, 1, TXY):
-        out.append((polys, "a solution passes through v = 0"))
-    return out, proven
+        out.extend(_intersect_groups([[(_in_t(p), r) for p, r in g] for g in groups]))
+    out.extend((_in_t(p), r) for p, r in common)
+    return out, bool(groups)
 
 
 def _factor_keys(group) -> dict:

@@ -31,15 +31,13 @@ from p3p_classify.errors import InputError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import compare_real, factor_over_q, roots_of
 from p3p_classify.exact.rationals import to_rational
-from p3p_classify.research.numberfield import SHEARS
+from p3p_classify.research.borders import PROJECTION, border_groups
 from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE
 
 __all__ = ["Slice", "parameter_slice", "camera_slice", "partition", "XY"]
 
 XY = fmpq_mpoly_ctx.get(("X", "Y"), "lex")
 _XYxy = fmpq_mpoly_ctx.get(("X", "Y", "x", "y"), "lex")
-_XYuy = fmpq_mpoly_ctx.get(("X", "Y", "u", "y"), "lex")
-_XYu = fmpq_mpoly_ctx.get(("X", "Y", "u"), "lex")
 _USED = tuple(c for c in CONDITIONS if any(c in ts.zero or c in ts.nonzero for ts in TABLE))
 MAX_TERMS = 20000          # a border polynomial larger than this is reported but not factored
 
@@ -84,81 +82,22 @@ def _coef(mp, var, k, ctx):
     return ctx.from_dict({e[:var] + (0,) + e[var + 1:]: c for e, c in mp.to_dict().items() if e[var] == k})
 
 
-def _free_xy(mp) -> bool:
-    return all(not any(e[2:]) for e in mp.to_dict())
-
-
-def _common_root(f, g, var, ctx) -> list:
-    G = f.gcd(g)
-    if _deg(G, var) <= 0:
-        res = f.resultant(g, ctx.names()[var])
-        return [_to_xy(res)] if res != 0 else []
-    k1, k2 = f / G, g / G
-    out = []
-    for lead in (_coef(G, var, _deg(G, var), ctx), _coef(k1, var, _deg(k1, var), ctx),
-                 _coef(k2, var, _deg(k2, var), ctx)):
-        if _free_xy(lead):
-            out.append(_to_xy(lead))
-    if _deg(k1, var) > 0 and _deg(k2, var) > 0:
-        res = k1.resultant(k2, ctx.names()[var])
-        if res != 0:
-            out.append(_to_xy(res))
-    return out
-
-
 def _compute_borders(sl: Slice) -> None:
-    X, Y, x, y = _XYxy.gens()
-    found = list(sl.extra)
-    P1, P2, V = sl.P1, sl.P2, sl.V
-    groups = []
-    for s in SHEARS:
-        Xs, Ys, u, yy = _XYuy.gens()
-        S1, S2 = P1.compose(Xs, Ys, u - s * yy, yy, ctx=_XYuy), P2.compose(Xs, Ys, u - s * yy, yy, ctx=_XYuy)
-        c = _coef(S1, 3, 2, _XYuy)
-        if c == 0 or not _free_xy(c) or _deg(S1, 3) != 2:
-            continue
-        E = S1.resultant(S2, "y")
-        if E == 0:
-            sl.notes.append("a curve of solutions everywhere on the slice")
-            break
-        E3 = _XYu.from_dict({e[:3]: v for e, v in E.to_dict().items()})
-        _, sqf = E3.factor_squarefree()
-        Ered = _XYu.from_dict({(0, 0, 0): 1})
-        for f, _ in sqf:
-            if _deg(f, 2) > 0:
-                Ered = Ered * f
-        a2, b2 = c, _coef(S2, 3, 2, _XYuy)
-        Ay = a2 * _coef(S2, 3, 1, _XYuy) - b2 * _coef(S1, 3, 1, _XYuy)
-        A3 = _XYu.from_dict({e[:3]: v for e, v in Ay.to_dict().items()})
-        if _deg(Ered.gcd(A3), 2) > 0:
-            continue
-        group = [(_to_xy(c), "leading coefficient of the shear"),
-                 (_to_xy(_coef(E3, 2, _deg(E3, 2), _XYu)),
-                  "a solution goes to infinity or the solution set becomes a curve")]
-        if _deg(Ered, 2) > 1:
-            group.append((_to_xy(Ered.discriminant("u")), "discriminant of the eliminant (solutions meet)"))
-        group.append((_to_xy(Ered.resultant(A3, "u")), "two solutions over one projection"))
-        groups.append(group)
-        if len(groups) == 2:
-            break
-    if not groups:
+    """The slice's border curves (:mod:`p3p_classify.research.borders` in X, Y), irreducible and monic.
+
+    The first projection's curves are all kept (that list is complete).  A curve that the second
+    projection does not see is marked as an artefact of the first: counts need not change across it,
+    so it is not drawn, but it stays in the partition, whose proof needs a complete list.
+    """
+    groups, common, curve = border_groups(sl.P1, sl.P2, sl.V, ("X", "Y"))
+    if curve:
+        sl.notes.append("a curve of solutions everywhere on the slice")
+    elif not groups:
         sl.notes.append("no admissible shear: the border curves may be incomplete")
-    # the first projection's curves are all kept (complete); a curve that the second projection does not
-    # see is marked as an artefact of the first (drawn not, kept in the partition, which needs completeness)
-    second = {str(_monic(f)) for poly, _ in (groups[1] if len(groups) > 1 else []) if poly != 0
-              and poly.total_degree() > 0 for f, _ in _factors(poly)}
-    for poly, reason in (groups[0] if groups else []):
-        found.append((poly, reason))
-    zero = _XYxy.from_dict({})
-    for polys, reason in ((_common_root(P1.compose(X, Y, zero, y), P2.compose(X, Y, zero, y), 3, _XYxy),
-                           "a solution passes through x = 0"),
-                          (_common_root(P1.compose(X, Y, x, zero), P2.compose(X, Y, x, zero), 2, _XYxy),
-                           "a solution passes through y = 0"),
-                          (_common_root(P1.resultant(V, "y"), P2.resultant(V, "y"), 2, _XYxy),
-                           "a solution passes through v = 0")):
-        found.extend((p, reason) for p in polys)
+    second = {str(_monic(f)) for poly, _ in (groups[1] if len(groups) > 1 else [])
+              if poly != 0 and poly.total_degree() > 0 for f, _ in _factors(poly)}
+    found = list(sl.extra) + (groups[0] if groups else []) + common
     merged: dict = {}
-    projection_reasons = {g[1] for g in (groups[0] if groups else [])}
     for poly, reason in found:
         if poly == 0 or poly.total_degree() <= 0:
             continue
@@ -172,7 +111,7 @@ def _compute_borders(sl: Slice) -> None:
                 merged[key][1].append(reason)
     sl.borders = list(merged.values())
     sl.artefacts = {key for key, (f, reasons) in merged.items()
-                    if len(groups) > 1 and key not in second and set(reasons) <= projection_reasons}
+                    if len(groups) > 1 and key not in second and set(reasons) <= set(PROJECTION)}
 
 
 def _factors(poly):
