@@ -1,5 +1,5 @@
 """Research tools beside the layers: exact families, camera-position maps, slices, multiplicity
-structure, the catalogue of strata, stratum samplers and solution-count maps.
+structure, the catalogue of strata, stratum samplers, solution-count maps, the physical-maximum search.
 
 May import: any layer; nothing in the layers imports this package.
 
