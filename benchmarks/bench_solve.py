@@ -199,7 +199,7 @@ def main(argv=None):
         t_eng.append(e)
         t_ind.append(i)
         t_flo.append(fl)
-    fast = sum(1 for pt in pts if getattr(solve_point(pt), "_points", []) is None)
+    fast = sum(1 for pt in pts if solve_point(pt).route == "fast path")
 
     rows = [("engine: classify + solve, 30 digits", *stats(t_eng)),
             ("(a) independent route (no digits)", *stats(t_ind)),

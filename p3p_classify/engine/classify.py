@@ -27,18 +27,21 @@ from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE, Tria
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.polynomials import integer_evaluator
 
-__all__ = ["Classification", "classify", "classify_point", "applying_sets", "ConditionValues", "QUARTIC"]
+__all__ = ["Classification", "classify", "classify_point", "applying_sets", "ConditionValues", "condition_evaluator",
+           "TABLE_BY_NAME", "SEED_CONDITIONS"]
 
-# the seed's nondegeneracy polynomials I0..I8 (I4 = b2 and I6 are not used by the table; see docs/errata.md)
+#: the table's rows by name
+TABLE_BY_NAME = {ts.name: ts for ts in TABLE}
+
+#: the seed's nondegeneracy polynomials reported under the seed's names I0..I8 (table name in the value).
+#: I4 = b2 is no condition of the table (TS2's b2 y - b3 was replaced, see docs/errata.md); I6 is one
+#: (TS3 needs I6 != 0, TS6 is I6 = 0) and is reported under its table name "I6", after these.
 SEED_CONDITIONS = {"I0": "I0", "I1": "a0", "I2": "b0", "I3": "a5", "I5": "r", "I7": "p", "I8": "I8"}
-
-# the main quartic's coefficients; homogenised to one degree so that den^5 * R has integer coefficients
-QUARTIC = ("a0", "a1", "a2", "a3", "a4")
 
 
 def condition_evaluator():
-    """The compiled evaluator of every condition (a0..a4 share the degree 5)."""
-    return integer_evaluator(CONDITIONS, tuple((n, 5) for n in QUARTIC))
+    """The compiled evaluator of every named condition of the table."""
+    return integer_evaluator(CONDITIONS)
 
 
 class ConditionValues(Mapping):
@@ -55,6 +58,10 @@ class ConditionValues(Mapping):
     def integer(self, name: str) -> int:
         """``den^deg * value`` (same sign and zero-ness as the value)."""
         return self.ints[self._ev.index[name]]
+
+    def degree(self, name: str) -> int:
+        """The power ``deg`` of ``den`` in :meth:`integer` for this name."""
+        return int(self._ev.degrees[self._ev.index[name]])
 
     def __getitem__(self, name: str) -> fmpq:
         i = self._ev.index[name]
@@ -95,6 +102,13 @@ def _decide(zero: frozenset) -> tuple:
 
 @dataclass
 class Classification:
+    """Which sets of the table apply at one parameter point, and why.
+
+    ``sets``/``components``: the applying rows and their components; ``vanishing``: the
+    conditions that vanish (seed names I0..I8 first, see :data:`SEED_CONDITIONS`); ``reasons``:
+    each set's stratum in words; ``values``: every named condition's exact value.
+    """
+
     params: tuple                       # (p, q, r, a, b) as fmpq
     values: Mapping                     # every named condition -> exact value
     sets: list[str] = field(default_factory=list)
@@ -104,14 +118,15 @@ class Classification:
 
     @property
     def triangular_sets(self) -> list[TriangularSet]:
-        by_name = {ts.name: ts for ts in TABLE}
-        return [by_name[n] for n in self.sets]
+        """The applying rows of the table (:class:`TriangularSet` objects)."""
+        return [TABLE_BY_NAME[n] for n in self.sets]
 
 
 _EMPTY = frozenset()
 
 
 def classify_point(params: tuple) -> Classification:
+    """:func:`classify` for parameters already read as a tuple of fmpq."""
     ev = condition_evaluator()
     den, ints = ev.evaluate(params)
     zero = _EMPTY if 0 not in ints else frozenset(n for n, v in zip(ev.names, ints) if v == 0)

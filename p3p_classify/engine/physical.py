@@ -1,69 +1,236 @@
-"""Scene conditions: which realizability conditions hold for parameters (p, q, r, a, b).
+"""The physical conditions, in one place: the per-solution test, curves of solutions,
+realizability of the parameters and the Table 1 check.
 
-Everything is decided exactly.  Angles: p = 2 cos(alpha) etc.  Sides: a = a'^2/c'^2,
-b = b'^2/c'^2 (c' = 1).  The angle conditions (alpha + beta + gamma < 2 pi and the
-pairwise triangle inequalities of the angles) hold for any three distinct rays and
-are equivalent to the Gram determinant of the unit rays being positive; G = 0
-(coplanar rays) is the boundary, where the camera lies in the plane of A, B, C.
+Everything is decided exactly.
 
->>> rep = realizability((1, 1, 1, 1, 1))
->>> rep["coplanar_rays"], rep["realizable"]
-(False, True)
+* A solution (x, y) is **physical** when it is real with x > 0, y > 0 and
+  v = x^2 + y^2 - r x y > 0 (then X, Y, Z > 0 and Z = c'/sqrt(v)).  :func:`physical_verdict` is
+  the one statement of that test; :func:`is_physical` runs it on exact signs,
+  :func:`ball_physical` on balls (None where a ball does not decide).
+* A **curve** of solutions (a common factor of p1, p2; the table proves these are lines) is
+  physical when it has a physical point (:func:`curve_is_physical`).
+* **Scene conditions** (:func:`scene_conditions`): angles in (0, pi) (|p|, |q|, |r| < 2), the Gram
+  determinant of the unit rays >= 0 (the angle conditions: three rays with these angles exist),
+  sides positive (a, b > 0) and the triangle inequalities for sqrt(a), sqrt(b), 1.
+* **Realizability** (:func:`realizability`): a real scene has at least one physical solution (its
+  own pose), and rays with the right angles plus a physical solution give back a scene.  So the
+  parameters are realizable exactly when the angle conditions hold and a physical solution
+  (isolated, or a point of a curve) exists -- and the triangle inequalities hold: with the
+  first two they can fail only as an equality, where A, B, C are collinear (possible on coplanar
+  rays only), which is no P3P scene.  (Sides positive follows from the first two.)
+
+>>> rep = realizability((1, 1, 1, 1, 1), has_physical_solution=True)
+>>> rep["realizable"], rep["failed"]
+(True, [])
+>>> realizability((1, 1, 1, "1/2", "1/2"), has_physical_solution=False)["realizable"]
+False
 """
 from __future__ import annotations
 
 from math import gcd as _gcd
 
-from flint import fmpq
+from flint import arb, fmpq, fmpq_poly
 
-__all__ = ["realizability"]
+from p3p_classify.errors import InternalError
+from p3p_classify.table.formulas import v_in_y, v_value
+
+__all__ = ["SCENE_CONDITIONS", "scene_conditions", "realizability", "physical_verdict", "is_physical",
+           "ball_physical", "curve_is_physical", "table1_check"]
+
+#: the parameter conditions of a real scene, in the order they are reported
+SCENE_CONDITIONS = ("angles_in_open_interval", "gram_determinant_nonnegative", "sides_positive",
+                    "triangle_inequalities")
 
 
-_FAILED = ("angles_in_open_interval", "gram_determinant_nonnegative", "sides_positive",
-           "triangle_inequalities", "seed_I0_nonzero")
+# ---- one solution ------------------------------------------------------------------------------
 
+_COORDINATES = ("x", "y", "v")
+
+
+def physical_verdict(positive) -> bool | None:
+    """The physical test: x > 0, y > 0 and v > 0, from what is known of each, in that order.
+
+    ``positive`` yields, for x, y and v, True (> 0), False (<= 0) or None (not decided); it may be
+    a generator, consumed only while needed (an exact sign of v is dear).  The answer is None
+    when an undecided condition matters.
+
+    >>> physical_verdict((True, False, None)), physical_verdict((True, True, None)), physical_verdict((True,) * 3)
+    (False, None, True)
+    """
+    for known in positive:
+        if known is not True:
+            return known
+    return True
+
+
+def is_physical(pt, r) -> bool:
+    """Exactly: is the solution ``pt`` (a :class:`~p3p_classify.engine.points.Point`) physical at this r?
+
+    A certified point that already knows its verdict (``pt.physical``) answers at once.
+    """
+    known = getattr(pt, "physical", None)
+    if known is not None:
+        return known
+    if not pt.is_real:
+        return False
+    signs = (lambda: pt.x.sign(), lambda: pt.sign([fmpq_poly([0]), fmpq_poly([1])]), lambda: pt.sign(v_in_y(r)))
+    return physical_verdict(sign() > 0 for sign in signs)
+
+
+def ball_physical(x: arb, y: arb, r: arb) -> bool | None:
+    """The physical test on real balls x, y and a ball r (at the caller's precision): None where undecided."""
+    v = v_value(x, y, r)
+    return physical_verdict((True if x > 0 else False if x <= 0 else None,
+                             True if y > 0 else False if y <= 0 else None,
+                             True if v > 0 else False if v <= 0 else None))
+
+
+# ---- curves of solutions --------------------------------------------------------------------------
+
+def curve_is_physical(curve, r) -> bool:
+    """Exactly: does the curve ``curve`` = 0 (an fmpq_mpoly in x, y) have a point with x, y, v > 0?
+
+    The common factor of p1 and p2 is always a line (two proportional conics would need equal
+    constant terms 1 = 1 and then -a = 1 - b, 1 - a = -b at once; see derive's
+    ``check_curve_is_a_line``), so a curve of higher degree is an internal error.  On the line,
+    t -> (x(t), y(t)) with rational coefficients, x > 0 and y > 0 cut out an open interval of t with
+    rational (or infinite) ends, and v restricted to the line is a quadratic w(t): the question is
+    whether w > 0 somewhere on that interval, decided with rationals only (:func:`_positive_somewhere`).
+    """
+    if curve.total_degree() != 1:
+        raise InternalError(f"a curve of solutions of degree {curve.total_degree()} ({curve}): the table "
+                            "proves that p1 and p2 share lines only")
+    d = curve.to_dict()
+    al, be, ga = (fmpq(d.get(e, 0)) for e in ((1, 0), (0, 1), (0, 0)))
+    if be != 0:             # x = t, y = -(al t + ga) / be
+        x0, dx, y0, dy = fmpq(0), fmpq(1), -ga / be, -al / be
+    else:                   # x = -ga / al, y = t
+        x0, dx, y0, dy = -ga / al, fmpq(0), fmpq(0), fmpq(1)
+    lo = hi = None          # the open interval (lo, hi) of t with x(t) > 0, y(t) > 0; None: unbounded
+    for c0, c1 in ((x0, dx), (y0, dy)):
+        if c1 == 0:
+            if c0 <= 0:
+                return False
+            continue
+        end = -c0 / c1
+        if c1 > 0:
+            lo = end if lo is None else max(lo, end)
+        else:
+            hi = end if hi is None else min(hi, end)
+    if lo is not None and hi is not None and lo >= hi:
+        return False
+    return _positive_somewhere(v_value(fmpq_poly([x0, dx]), fmpq_poly([y0, dy]), fmpq(r)), lo, hi)
+
+
+def _positive_somewhere(w: fmpq_poly, lo, hi) -> bool:
+    """Is w(t) > 0 for some t in the open interval (lo, hi)?  w of degree <= 2; None ends are infinite.
+
+    w > 0 somewhere exactly when its supremum there is > 0.  A concave w with its vertex inside
+    reaches the supremum at the vertex; otherwise w is monotone or convex on the interval and the
+    supremum is the larger of its limits at the two ends.
+    """
+    if w == 0:
+        return False
+    deg = w.degree()
+    if deg > 2:
+        raise InternalError(f"v on a line has degree {deg} > 2")
+    if deg == 2 and w[2] < 0:
+        t = -w[1] / (2 * w[2])
+        if (lo is None or lo < t) and (hi is None or t < hi):
+            return w(t) > 0
+
+    def limit_positive(end, direction):     # direction +1: t -> +infinity, -1: t -> -infinity
+        if end is not None:
+            return w(end) > 0
+        return (w[deg] * direction ** deg) > 0
+    return limit_positive(lo, -1) or limit_positive(hi, 1)
+
+
+# ---- the parameters ---------------------------------------------------------------------------------
 
 def _scaled_integers(params):
-    """(d, P, Q, R, A, B, G3, I03): d > 0 a common denominator, P = d p, ..., G3 = d^3 G, I03 = d^3 I0."""
+    """(d, P, Q, R, A, B, G3): d > 0 a common denominator, P = d p, ..., G3 = d^3 G."""
     p, q, r, a, b = (fmpq(v) for v in params)
     d = 1
     for v in (p, q, r, a, b):
         den = int(v.q)
         d = d * den // _gcd(d, den)
     P, Q, R, A, B = (int(v * d) for v in (p, q, r, a, b))
-    s = d * (P * P + Q * Q + R * R) - P * Q * R
-    return d, P, Q, R, A, B, s - 4 * d ** 3, s - d ** 3
+    return d, P, Q, R, A, B, d * (P * P + Q * Q + R * R) - P * Q * R - 4 * d ** 3
 
 
-def realizability(params, values=None) -> dict:
-    """Which scene conditions hold at ``params``, exactly.
+def scene_conditions(params, values=None) -> dict:
+    """Which parameter conditions of a real scene hold at ``params``, exactly.
 
-    ``values`` may be the classifier's exact condition values (anything with ``den`` and
-    ``integer(name)``, see :class:`p3p_classify.engine.classify.ConditionValues`): G and I0 are then
+    Returns ``{name: bool}`` for every name of :data:`SCENE_CONDITIONS`, ``"angle_conditions"``
+    (angles in (0, pi) and Gram determinant >= 0) and ``"failed"`` (the failed names, in that
+    order).  ``values`` may be the classifier's exact condition values (anything with ``den``
+    and ``integer(name)``, see :class:`p3p_classify.engine.classify.ConditionValues`): G is then
     reused instead of recomputed.  All tests run on integers scaled by powers of a common
     denominator d > 0, which keeps every sign.
+
+    >>> scene_conditions((3, 0, 0, 1, 1))["failed"]
+    ['angles_in_open_interval', 'gram_determinant_nonnegative']
+    >>> scene_conditions((1, 1, 1, 1, 4))["failed"]          # sides 1, 2, 1: a flat triangle
+    ['triangle_inequalities']
     """
+    holds = _holds(params, values)
+    rep = dict(zip(SCENE_CONDITIONS, holds))
+    rep["angle_conditions"] = holds[0] and holds[1]
+    rep["failed"] = [k for k, ok in zip(SCENE_CONDITIONS, holds) if not ok]
+    return rep
+
+
+def _holds(params, values) -> tuple:
+    """The truth of each of :data:`SCENE_CONDITIONS`, in order (see :func:`scene_conditions`)."""
     if values is not None:
         d = values.den
         P, Q, R, A, B = (values.integer(n) for n in ("p", "q", "r", "a", "b"))
-        G, I0 = values.integer("G"), values.integer("I0")
+        G = values.integer("G")
     else:
-        d, P, Q, R, A, B, G, I0 = _scaled_integers(params)
+        d, P, Q, R, A, B, G = _scaled_integers(params)
     sides = A > 0 and B > 0
-    cos_ok = -2 * d < P < 2 * d and -2 * d < Q < 2 * d and -2 * d < R < 2 * d     # |p|, |q|, |r| < 2
-    gram_ok = G <= 0                                   # 4 det(Gram of the unit rays) = -G >= 0
-    # triangle inequalities for sides sqrt(a), sqrt(b), 1 (c' = 1), squared (Heron):
+    d2 = 2 * d
+    # triangle inequalities for the sides sqrt(a), sqrt(b), 1 (c' = 1), squared (Heron):
     # 2(ab + a + b) - a^2 - b^2 - 1 > 0, here times d^2
-    tri = sides and 2 * (A * B + (A + B) * d) - A * A - B * B - d * d > 0
-    rep = {
-        "angles_in_open_interval": cos_ok,
-        "gram_determinant_nonnegative": gram_ok,     # always true for a scene
-        "coplanar_rays": G == 0,                     # camera in the plane of A, B, C
-        "sides_positive": sides,
-        "triangle_inequalities": tri,
-        "angle_conditions": cos_ok and gram_ok,
-        "seed_I0_nonzero": I0 != 0,                  # the seed's (misnamed) condition
-    }
-    rep["realizable"] = cos_ok and gram_ok and tri
-    rep["failed"] = [k for k in _FAILED if not rep[k]]
-    return rep
+    return (-d2 < P < d2 and -d2 < Q < d2 and -d2 < R < d2,     # |p|, |q|, |r| < 2
+            G <= 0,                                            # 4 det(Gram of the unit rays) = -G >= 0
+            sides,
+            sides and 2 * (A * B + (A + B) * d) - A * A - B * B - d * d > 0)
+
+
+def realizability(params, values=None, *, has_physical_solution: bool) -> dict:
+    """Whether a real scene has these parameters (the ``realizable`` record of a result).
+
+    ``has_physical_solution``: an isolated physical solution or a curve with a physical point
+    exists.  Returns ``{"realizable", "angle_conditions", "has_physical_solution", "failed"}``:
+    realizable = the angle conditions hold, a physical solution exists and no scene condition
+    fails (see the module docstring); ``failed`` names the failed conditions of
+    :data:`SCENE_CONDITIONS`.  ``values`` as in :func:`scene_conditions`.
+    """
+    holds = _holds(params, values)
+    failed = [k for k, ok in zip(SCENE_CONDITIONS, holds) if not ok]
+    return {"realizable": bool(has_physical_solution) and not failed,
+            "angle_conditions": holds[0] and holds[1],
+            "has_physical_solution": bool(has_physical_solution),
+            "failed": failed}
+
+
+# ---- Table 1 ----------------------------------------------------------------------------------------
+
+def table1_check(sets, count, params) -> tuple[list[dict], list[str]]:
+    """Compare each applying set's solution count with its Table 1 bound.
+
+    ``sets``: the applying :class:`~p3p_classify.table.decomposition.TriangularSet` rows;
+    ``count(row)``: the number of distinct complex solutions the set gave.  Returns the rows
+    ``{"set", "component", "count", "bound", "exceeded"}`` and a message for each exceeded bound.
+    """
+    rows, messages = [], []
+    for ts in sets:
+        n = count(ts)
+        exceeded = ts.bound is not None and n > ts.bound
+        rows.append({"set": ts.name, "component": ts.component, "count": n, "bound": ts.bound,
+                     "exceeded": exceeded})
+        if exceeded:
+            messages.append(f"TABLE 1 BOUND EXCEEDED by {ts.name}: {n} > {ts.bound} at {params}")
+    return rows, messages

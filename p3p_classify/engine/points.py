@@ -13,7 +13,55 @@ from flint import acb, fmpq_poly
 from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
-__all__ = ["Point", "CertifiedPoint"]
+__all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
+
+
+def horner(coeffs, x):
+    """sum coeffs[i] x^i (constant first) for any x that supports + and * (fmpq, arb, ...).
+
+    A single coefficient is returned as it is.
+    """
+    acc = coeffs[-1]
+    for c in reversed(coeffs[:-1]):
+        acc = acc * x + c
+    return acc
+
+
+def exact_form(num) -> dict:
+    """An algebraic number as JSON text: ``{"polynomial": [...], "interval": [lo, hi]}``.
+
+    ``polynomial``: its minimal polynomial's integer coefficients, constant first, as strings;
+    ``interval``: rationals (strings) isolating this root from the other real roots.
+    """
+    lo, hi = num.isolating_interval()
+    return {"polynomial": [str(c) for c in num.poly.coeffs()], "interval": [str(lo), str(hi)]}
+
+
+class Curve(str):
+    """A curve of solutions: an irreducible common factor of p1 and p2 (always a line).
+
+    The object is its equation's text (as flint prints it, "x - y - 1"), so it prints and
+    compares as that text; ``polynomial`` is the fmpq_mpoly in x, y and ``physical`` says,
+    decided exactly, whether the curve has a point with x > 0, y > 0, v > 0
+    (:func:`p3p_classify.engine.physical.curve_is_physical`).
+    """
+
+    def __new__(cls, polynomial, physical: bool):
+        obj = super().__new__(cls, str(polynomial))
+        obj.polynomial, obj.physical = polynomial, bool(physical)
+        return obj
+
+    @property
+    def equation(self) -> str:
+        """The equation's text (the curve is the zero set of this polynomial in x, y)."""
+        return str.__str__(self)
+
+    def to_dict(self) -> dict:
+        """``{"equation": text, "physical": bool}`` (the batch format's entry of ``curves``)."""
+        return {"equation": self.equation, "physical": self.physical}
+
+    def __repr__(self) -> str:
+        return f"Curve({self.equation!r}, physical={self.physical})"
 
 
 class Point:
@@ -163,22 +211,22 @@ def _lin_digits(point: Point, n: int) -> str:
 
 
 class CertifiedPoint(Point):
-    """A real solution of the main branch TS1 found by the certified fast path.
+    """A real solution of the main branch found by the certified fast path (:mod:`p3p_classify.engine.fast_path`).
 
-    x is a :class:`~p3p_classify.exact.algebraic.CertifiedRoot` of the main quartic; on TS1,
-    y = -Q(x) / (b (r x - p)) exactly (``L = b p1 + (1 - a) p2`` is in the ideal of ES, and
-    b (r x - p) vanishes at no root of R because r^4 R(p/r) = K^2 != 0).  Balls of y come
-    from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x) mod phi) are
-    computed only when asked for.  ``physical`` is decided by the caller from certified balls.
+    x is a :class:`~p3p_classify.exact.algebraic.CertifiedRoot` of the main quartic and
+    y = -h0(x) / h1(x) exactly, from a y-equation ``h1(x) y + h0(x)`` of the table (``h0``,
+    ``h1``: rational coefficients, constant first; h1(x) != 0 is certified by the fast path).
+    Balls of y come from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x)
+    mod phi) are computed only when asked for.  ``physical`` is decided by the fast path from
+    certified balls (:func:`p3p_classify.engine.physical.ball_physical`).
     """
 
-    __slots__ = ("_q", "_lin", "_yball", "_ykind", "physical", "siblings")
+    __slots__ = ("_h0", "_h1", "_yball", "_ykind", "physical", "siblings")
 
-    def __init__(self, x, qcoeffs: tuple, lin: tuple, yball, prec: int, sets=("TS1",)):
+    def __init__(self, x, h0, h1, yball, prec: int, sets=("TS1",)):
         self.x, self._phi, self._y_of_x, self.quadratic, self._y = x, None, None, None, None
         self.sets = list(sets)
-        self._q = qcoeffs        # (q2, q1, q0) fmpq: Q = q2 x^2 + q1 x + q0
-        self._lin = lin          # (l1, l0) fmpq: b (r x - p) = l1 x + l0
+        self._h0, self._h1 = h0, h1
         self._yball = (prec, yball)
         self._ykind = None       # None: unknown, else ("rational", fmpq) or ("irrational",)
         self.multiplicity = 1
@@ -186,8 +234,7 @@ class CertifiedPoint(Point):
         self.siblings = None     # every real solution of the instance (set by the solver)
 
     def _eval_y(self, xb):
-        (q2, q1, q0), (l1, l0) = self._q, self._lin
-        return -((xb * q2 + q1) * xb + q0) / (xb * l1 + l0)
+        return -horner(self._h0, xb) / horner(self._h1, xb)
 
     # -- exact forms, lazily --------------------------------------------------------------
     @property
@@ -200,9 +247,8 @@ class CertifiedPoint(Point):
     def y_of_x(self):
         if self._y_of_x is None:
             phi = self.phi
-            (q2, q1, q0), (l1, l0) = self._q, self._lin
-            num = fmpq_poly([-q0, -q1, -q2]) % phi
-            self._y_of_x = (num * inverse_mod(fmpq_poly([l0, l1]) % phi, phi)) % phi
+            num = -fmpq_poly(list(self._h0)) % phi
+            self._y_of_x = (num * inverse_mod(fmpq_poly(list(self._h1)) % phi, phi)) % phi
         return self._y_of_x
 
     @property
@@ -228,8 +274,7 @@ class CertifiedPoint(Point):
         if self._ykind is None:
             xr = self.x.rational
             if xr is not None:
-                (q2, q1, q0), (l1, l0) = self._q, self._lin
-                self._ykind = ("rational", -((q2 * xr + q1) * xr + q0) / (l1 * xr + l0))
+                self._ykind = ("rational", -horner(self._h0, xr) / horner(self._h1, xr))
             else:
                 yb = self._yball[1]
                 others = self.siblings

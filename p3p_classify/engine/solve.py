@@ -10,37 +10,49 @@ from __future__ import annotations
 
 import warnings as _warnings
 from functools import cmp_to_key
-from math import gcd
 
-from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.exact.algebraic import (CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q,
-                                          precision, roots_of, select_root)
-from p3p_classify.engine.classify import QUARTIC, Classification, ConditionValues, classify_point
-from p3p_classify.table.decomposition import FREE, PARAMETERS, TABLE, TriangularSet
+from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, ConditionValues, classify_point
+from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
-from p3p_classify.exact.rationals import to_rationals
-from p3p_classify.engine.physical import realizability
-from p3p_classify.engine.points import CertifiedPoint, Point
+from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
+from p3p_classify.engine.points import CertifiedPoint, Curve, Point
+from p3p_classify.errors import InputError, InternalError, PrecisionError
+from p3p_classify.exact.algebraic import (ball_to_decimal, compare_real, eval_q, factor_over_q, precision, roots_of,
+                                          select_root)
 from p3p_classify.exact.bivariate import in_y, inverse_mod
+from p3p_classify.exact.rationals import to_rationals
+from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
+from p3p_classify.table.formulas import v_in_y, v_value
 from p3p_classify.table.polynomials import compiled, es_polynomials
 
-TABLE_BY_NAME = {ts.name: ts for ts in TABLE}
+__all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials", "CertifiedPoint", "Curve"]
 
-__all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials"]
-
+#: a solution of ES (the exact point class)
 Solution = Point
+
+#: the names of the two routes (``SolveResult.route``)
+FAST_ROUTE, EXACT_ROUTE = "fast path", "exact"
 
 
 class SolveResult:
     """Everything :func:`solve` finds at one parameter point.
 
-    ``points`` holds every distinct complex solution (isolated); on the certified fast path
-    the non-real ones are computed exactly only when ``points`` is first read.
+    * ``points``: every distinct isolated complex solution (on the certified fast path the
+      non-real ones are computed exactly only when ``points`` is first read); ``real_solutions``;
+      ``solutions``: the isolated physical ones (x, y, v > 0), in exact order by x then y;
+    * ``infinite`` and ``curves``: the curves of solutions (:class:`Curve`: equation text and
+      ``physical``, whether the curve has physical points), empty when there are none;
+    * ``realizable``: the realizability record (:func:`p3p_classify.engine.physical.realizability`:
+      ``realizable``, ``angle_conditions``, ``has_physical_solution``, ``failed``);
+    * ``table1`` (each set's count against its Table 1 bound), ``warnings``, ``route`` (which
+      route answered: ``"fast path"`` or ``"exact"``), and the classification's ``components``,
+      ``triangular_sets`` and ``vanishing``.
     """
 
     def __init__(self, params: tuple, classification: Classification, points=None, infinite: bool = False,
-                 real_points=None, n_complex=None, complete=None):
+                 real_points=None, n_complex=None, complete=None, route: str = EXACT_ROUTE):
         self.params = params
         self.classification = classification
         self._points = points               # every distinct complex solution, or None (lazy)
@@ -48,15 +60,17 @@ class SolveResult:
         self._n_complex = n_complex
         self._complete = complete           # callable: the non-real solutions, exactly
         self.infinite = infinite
-        self.curves: list = []              # irreducible common factors of p1, p2 (strings)
+        self.curves: list[Curve] = []       # irreducible common factors of p1, p2
         self.realizable: dict = {}
         self.table1: list = []
         self.warnings: list = []
+        self.route = route
         self._solutions = None
         self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
     def points(self) -> list:
+        """Every distinct isolated complex solution (exact :class:`Point` objects)."""
         if self._points is None:
             extra = self._complete() if self._complete is not None else []
             self._points = list(self._real) + extra
@@ -68,55 +82,65 @@ class SolveResult:
 
     @property
     def components(self):
+        """The components (C1, C2, ...) of the applying sets."""
         return self.classification.components
 
     @property
     def triangular_sets(self):
+        """The names of the applying sets."""
         return self.classification.sets
 
     @property
     def vanishing(self):
+        """The conditions that vanish at these parameters (seed names I0..I8 first)."""
         return self.classification.vanishing
 
     @property
     def n_complex(self) -> int:
+        """The number of distinct isolated complex solutions."""
         if self._points is None and self._n_complex is not None:
             return self._n_complex
         return len(self.points)
 
     @property
     def real_solutions(self):
+        """The real isolated solutions."""
         if self._real is not None:
             return list(self._real)
         return [pt for pt in self.points if pt.is_real]
 
     @property
     def n_real(self) -> int:
+        """The number of distinct real isolated solutions."""
         return len(self._real) if self._real is not None else len(self.real_solutions)
 
     @property
     def solutions(self):
-        """Physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
+        """Isolated physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
         if self._solutions is None:
             if self._real is not None and self._sorted:
                 # certified fast path: real roots come with disjoint enclosures in ascending x
                 self._solutions = [pt for pt in self._real if pt.physical]
             else:
-                self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, self.params)),
-                                         key=_sort_key)
+                r = self.params[2]
+                self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, r)), key=_sort_key)
         return list(self._solutions)
+
+    @property
+    def has_physical_solution(self) -> bool:
+        """An isolated physical solution exists, or a curve of solutions has a physical point."""
+        return bool(self.solutions) or any(c.physical for c in self.curves)
 
     def distances(self, pt: Point, digits: int = 30):
         """(X/c', Y/c', Z/c') as decimal strings with ``digits`` correct significant digits:
         Z/c' = 1/sqrt(v), X = x Z, Y = y Z.  Needs a real solution with v = x^2 + y^2 - r x y > 0
-        (decided exactly; ValueError otherwise).  X or Y is exactly 0 where x or y is.
+        (decided exactly; InputError, a ValueError, otherwise).  X or Y is exactly 0 where x or y is.
         """
-        from p3p_classify.exact.algebraic import ball_to_decimal
         if not pt.is_real:
-            raise ValueError("distances of a non-real solution")
+            raise InputError("distances of a non-real solution")
         r = self.params[2]
-        if pt.sign([fmpq_poly([0, 0, 1]), fmpq_poly([0, -r]), fmpq_poly([1])]) <= 0:
-            raise ValueError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
+        if pt.sign(v_in_y(r)) <= 0:
+            raise InputError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
         need = digits * 3.33 + 8
         zero = [pt.x.sign() == 0, pt.sign([fmpq_poly([0]), fmpq_poly([1])]) == 0, False]
         prec = int(need) + 40
@@ -124,13 +148,13 @@ class SolveResult:
             xb, yb = pt.balls(prec)
             with precision(prec + 16):
                 xr, yr = xb.real, yb.real
-                z = 1 / (xr * xr + yr * yr - arb(r) * xr * yr).sqrt()
+                z = 1 / v_value(xr, yr, arb(r)).sqrt()
                 vals = (xr * z, yr * z, z)
             if all(zr or (v.is_finite() and v.rel_accuracy_bits() > need) for v, zr in zip(vals, zero)):
                 return tuple("0" if zr else ball_to_decimal(v, digits) for v, zr in zip(vals, zero))
             prec *= 2
             if prec > 1 << 20:
-                raise ArithmeticError("could not reach the requested accuracy")
+                raise PrecisionError(f"distances: {digits} digits not reached at 2^20 bits")
 
     def __repr__(self) -> str:
         return (f"SolveResult(params={self.params}, components={self.components}, sets={self.triangular_sets}, "
@@ -143,17 +167,6 @@ def _compare_points(u: Point, v: Point) -> int:
 
 
 _sort_key = cmp_to_key(_compare_points)
-
-
-def is_physical(pt: Point, params) -> bool:
-    known = getattr(pt, "physical", None)
-    if known is not None:
-        return known
-    if not pt.is_real:
-        return False
-    r = params[2]
-    v = [fmpq_poly([0, 0, 1]), fmpq_poly([0, -r]), fmpq_poly([1])]  # x^2 + (-r x) y + y^2
-    return (pt.x.sign() > 0 and pt.sign([fmpq_poly([0]), fmpq_poly([1])]) > 0 and pt.sign(v) > 0)
 
 
 def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
@@ -229,7 +242,7 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
             elif d == 2:
                 points.extend(_quadratic_roots(phi, g, x, [ts.name]))
             else:
-                raise ValueError(f"{ts.name}: y-degree {d} is not supported")
+                raise InternalError(f"{ts.name}: y-degree {d} is not supported")
     return points, curve
 
 
@@ -245,15 +258,6 @@ def _merge(points: list[Point]) -> list[Point]:
     return out
 
 
-def _curves(params):
-    P1, P2 = es_polynomials(params)
-    g = P1.gcd(P2)
-    if g.total_degree() <= 0:
-        return []
-    _, factors = g.factor()
-    return [str(f) for f, _ in factors]
-
-
 def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     """The general route: every applying set, exact factorisation, exact multiplicities."""
     collected, infinite = [], False
@@ -264,10 +268,10 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     points = _merge(collected)
     result = SolveResult(params, cls, points, infinite)
     if infinite:
-        result.curves = _curves(params)
         P1, P2 = es_polynomials(params)
-        g = P1.gcd(P2)
-        curve_polys = [in_y(f) for f, _ in g.factor()[1]]
+        factors = [f for f, _ in P1.gcd(P2).factor()[1]]
+        result.curves = [Curve(f, curve_is_physical(f, params[2])) for f in factors]
+        curve_polys = [in_y(f) for f in factors]
         result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
@@ -276,123 +280,56 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     return result
 
 
-# ---- the certified fast path for the main branch TS1 -------------------------------------------------
-#
-# On TS1 alone (b K a0 != 0 and no other set applies), the solutions are the roots x of the
-# quartic R (degree 4, a0 != 0) with y = -Q(x) / (b (r x - p)).  If R is squarefree (its
-# discriminant is a nonzero integer), ES has exactly 4 distinct solutions, each simple:
-# p2 has the constant y^2-coefficient -b != 0, so the order of a root x0 of R = Res_y(p1, p2)
-# is the sum of the intersection multiplicities over the solutions with x = x0, and here each
-# such fibre holds exactly one solution.  The real roots are certified by
-# :func:`~p3p_classify.exact.algebraic.certified_real_roots`; physical signs by balls that exclude 0.
-# Anything undecided (a multiple root, a ball that meets 0, ...) returns None and the exact
-# route answers instead.
-
-FAST_PREC = 160
-
-
-def _main_branch_fast(params: tuple, cls: Classification):
-    ints, ix = cls.values.ints, _quartic_index()
-    coeffs = [ints[i] for i in ix]
-    g = gcd(*coeffs)
-    if g != 1:
-        coeffs = [c // g for c in coeffs]
-    coeffs = tuple(coeffs)
-    old = ctx.prec
-    ctx.prec = FAST_PREC
-    try:
-        F = _Quartic(coeffs, FAST_PREC)
-        roots = _real_roots(coeffs, F)
-        if roots is None:
-            return None
-        p, q, r, a, b = params
-        qc = (1 - a - b, q * (a - 1), 1 - a + b)
-        lin = (b * r, -b * p)
-        points = []
-        q2, q1, q0 = arb(qc[0]), arb(qc[1]), arb(qc[2])
-        l1, l0 = arb(lin[0]), arb(lin[1])
-        ra = arb(r)
-        for enclosure, interval in roots:
-            den = enclosure * l1 + l0
-            y = -((enclosure * q2 + q1) * enclosure + q0) / den
-            # physical: x > 0, y > 0, v = x^2 + y^2 - r x y > 0, each sign certified by its ball
-            if enclosure < 0:
-                physical = False
-            elif enclosure > 0 and not den.contains(0) and not y.contains(0):
-                if y < 0:
-                    physical = False
-                else:
-                    v = (enclosure - ra * y) * enclosure + y * y
-                    if v.contains(0):
-                        return None
-                    physical = v > 0
-            else:
-                return None     # a sign is undecided at this precision: let the exact route decide
-            pt = CertifiedPoint(CertifiedRoot(coeffs, enclosure, interval, FAST_PREC - 16, F.lead),
-                                qc, lin, acb(y), FAST_PREC - 16)
-            pt.physical = physical
-            points.append(pt)
-    finally:
-        ctx.prec = old
-    for pt in points:
-        pt.siblings = points
+def _solve_fast(params: tuple, cls: Classification) -> SolveResult | None:
+    """The certified fast path (:mod:`p3p_classify.engine.fast_path`), or None where it does not certify."""
+    real = certified_main_branch(params, cls.values)
+    if real is None:
+        return None
+    row = TABLE_BY_NAME[MAIN_BRANCH]
 
     def nonreal():
-        exact = [pt for pt in _solve_set(TABLE_BY_NAME["TS1"], params)[0] if not pt.is_real]
-        if len(exact) != 4 - len(points):
-            raise ArithmeticError(f"fast path and exact route disagree on the real roots at {params}")
+        exact = [pt for pt in _solve_set(row, params)[0] if not pt.is_real]
+        if len(exact) != 4 - len(real):
+            raise InternalError(f"fast path and exact route disagree on the real roots at {params}")
         for pt in exact:
             pt.multiplicity = 1
         return exact
 
-    result = SolveResult(params, cls, None, False, real_points=points, n_complex=4, complete=nonreal)
+    result = SolveResult(params, cls, None, False, real_points=real, n_complex=4, complete=nonreal,
+                         route=FAST_ROUTE)
     result._sorted = True
     return result
 
 
-_QUARTIC_INDEX = None
+def solve_point(params: tuple, verify: bool = False, fast_path: bool = True) -> SolveResult:
+    """:func:`solve` for parameters already read as a tuple of fmpq.
 
-
-def _quartic_index():
-    global _QUARTIC_INDEX
-    if _QUARTIC_INDEX is None:
-        from p3p_classify.engine.classify import condition_evaluator
-        ev = condition_evaluator()
-        _QUARTIC_INDEX = tuple(ev.index[n] for n in QUARTIC)
-    return _QUARTIC_INDEX
-
-
-def solve_point(params: tuple, verify: bool = False) -> SolveResult:
+    ``fast_path=False`` always takes the exact route (factorisation over Q), for comparisons;
+    ``result.route`` says which route answered.
+    """
     cls = classify_point(params)
     if not cls.sets:
-        raise AssertionError(f"no triangular set applies at {params}: the table is incomplete")
-    result = _main_branch_fast(params, cls) if cls.sets == ["TS1"] else None
+        raise InternalError(f"no triangular set applies at {params}: the table is incomplete")
+    result = None
+    if fast_path and cls.sets == [MAIN_BRANCH] and isinstance(cls.values, ConditionValues):
+        result = _solve_fast(params, cls)
     if result is None:
         result = _solve_exact(params, cls)
-    result.realizable = realizability(params, cls.values if isinstance(cls.values, ConditionValues) else None)
-    result.table1 = _table1_check(cls, result)
-    for row in result.table1:
-        if row["exceeded"]:
-            msg = f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']} at {params}"
-            result.warnings.append(msg)
-            _warnings.warn(msg, RuntimeWarning, stacklevel=2)
+    values = cls.values if isinstance(cls.values, ConditionValues) else None
+    result.realizable = realizability(params, values, has_physical_solution=result.has_physical_solution)
+
+    def count(ts):
+        if result._points is None and cls.sets == [ts.name]:
+            return result.n_complex          # every solution belongs to the only set
+        return sum(1 for pt in result.points if ts.name in pt.sets)
+    result.table1, messages = table1_check(cls.triangular_sets, count, params)
+    for msg in messages:
+        result.warnings.append(msg)
+        _warnings.warn(msg, RuntimeWarning, stacklevel=2)
     if verify:
         from p3p_classify.verify.oracle import check_against_oracle
         check_against_oracle(result)
     return result
-
-
-def _table1_check(cls: Classification, result: SolveResult) -> list[dict]:
-    rows = []
-    for name in cls.sets:
-        ts = TABLE_BY_NAME[name]
-        if result._points is None and cls.sets == [ts.name]:
-            count = result.n_complex          # every solution belongs to the only set
-        else:
-            count = sum(1 for pt in result.points if ts.name in pt.sets)
-        rows.append({"set": ts.name, "component": ts.component, "count": count, "bound": ts.bound,
-                     "exceeded": ts.bound is not None and count > ts.bound})
-    return rows
 
 
 def solve(p, q, r, a, b, verify: bool = False) -> SolveResult:

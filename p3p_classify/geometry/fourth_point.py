@@ -24,6 +24,7 @@ from p3p_classify.exact.algebraic import ball_to_decimal, precision
 from p3p_classify.geometry.scenes import Scene
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import XY
+from p3p_classify.table.formulas import v_value
 
 __all__ = ["select", "MAX_PREC"]
 
@@ -54,7 +55,7 @@ def _exact_match_algebraic(pose, s: Scene, d, units, N) -> bool:
     pt = pose.solution
     zero = lambda poly: pt.vanishes(in_y(poly))        # noqa: E731 - exact test at the point
     r = s.params[2]
-    v = x * x + y * y - r * x * y
+    v = v_value(x, y, r)
     if all(zero(c) for c in W):
         ok = all(zero(c) for c in U)
     else:

@@ -52,6 +52,8 @@ from p3p_classify.geometry.scenes import (GeometryError, danger_cylinder_distanc
                                          unit_from_stereo)
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.table.polynomials import condition_value, full_polynomial
+from p3p_classify.table.formulas import cosine_parameters, v_value
+from p3p_classify.engine.points import exact_form
 
 __all__ = ["generate", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
 
@@ -151,7 +153,7 @@ _XY = fmpq_mpoly_ctx.get(("x", "y"), "lex")
 def _depth_condition(name, p, q, r):
     """The condition ``name`` at a = (y^2+1-py)/v, b = (x^2+1-qx)/v, times v^deg: a polynomial in x, y."""
     x, y = _XY.gens()
-    an, bn, v = y * y + 1 - p * y, x * x + 1 - q * x, x * x + y * y - r * x * y
+    an, bn, v = y * y + 1 - p * y, x * x + 1 - q * x, v_value(x, y, r)
     terms = full_polynomial(name).to_dict()
     deg = max(e[3] + e[4] for e in terms)
     out = _XY.from_dict({})
@@ -284,15 +286,14 @@ def _faithful(kind, sc) -> bool:
 
 def _exact_solution(pt) -> dict:
     """A rational coordinate as "n/d"; an irrational one as its polynomial and isolating interval."""
-    from p3p_classify.io.report import _exact
-    form = lambda num: str(num.rational) if num.rational is not None else _exact(num)  # noqa: E731
+    form = lambda num: str(num.rational) if num.rational is not None else exact_form(num)  # noqa: E731
     return {"x": form(pt.x), "y": form(pt.y), "multiplicity": pt.multiplicity}
 
 
 def _stratum(kind, rng, perturb):
     build, conds = STRATA[kind]
     units = build(rng)
-    p, q, r = (2 * la.dot(units[i], units[j]) for i, j in ((1, 2), (0, 2), (0, 1)))
+    p, q, r = cosine_parameters(*units[:3])
     ratios = _depth_ratios(conds, p, q, r, rng)
     if ratios is None:
         return None

@@ -31,6 +31,7 @@ from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_de
 from p3p_classify.geometry.fourth_point import select
 from p3p_classify.geometry.scenes import Scene, rational_sqrt
 from p3p_classify.engine.solve import SolveResult, solve_point
+from p3p_classify.table.formulas import v_value
 
 __all__ = ["Pose", "SceneResult", "solve_scene", "poses_from", "rodrigues"]
 
@@ -140,7 +141,7 @@ def _exact_points(s: Scene, pt):
         return None
     units, N = scaled
     r = s.params[2]
-    z = rational_sqrt(s.c2 / (N * (x * x + y * y - r * x * y)))
+    z = rational_sqrt(s.c2 / (N * v_value(x, y, r)))
     return None if z is None else tuple(la.scale(z * w, u) for w, u in zip((x, y, 1), units))
 
 
@@ -189,7 +190,7 @@ def _ball_depths(s: Scene, pt, prec: int):
     xb, yb = pt.balls(prec)
     with precision(prec):
         x, y, r = xb.real, yb.real, arb(s.params[2])
-        z = (arb(s.c2) / (x * x + y * y - r * x * y)).sqrt()
+        z = (arb(s.c2) / v_value(x, y, r)).sqrt()
         return (x * z, y * z, z)
 
 
@@ -240,7 +241,7 @@ def _squared_depth(s: Scene, pose: Pose, k: int) -> AlgebraicNumber:
         return _rational_number(d * d)
     x, y = pt.x.rational, pt.y.rational if pt.x.rational is not None else None
     if x is not None and y is not None:
-        return _rational_number(c2 * (x, y, 1)[k] ** 2 / (x * x + y * y - r * x * y))
+        return _rational_number(c2 * (x, y, 1)[k] ** 2 / v_value(x, y, r))
     ctx_ = _xyt()
     X, Y, T = ctx_.gens()
     lift = lambda poly: sum((c * X ** i for i, c in enumerate(poly.coeffs()) if c != 0), ctx_.from_dict({}))  # noqa: E731

@@ -37,6 +37,7 @@ from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.table.polynomials import condition_value, full_polynomial
+from p3p_classify.table.formulas import side_parameters
 
 __all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo", "DEFAULT_ANGLE_TOL",
            "exact_vanishing", "circumcircle", "danger_cylinder_distance", "near_unit"]
@@ -233,9 +234,7 @@ def _near_rational(x: arb, den_bits: int) -> fmpq:
 
 def _compare_strata(info: dict, params, W) -> None:
     """Record which exact conditions of the input the rationalised parameters lose or gain."""
-    A, B, C = W[:3]
-    c2 = la.norm2(la.sub(B, A))
-    a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+    a, b = side_parameters(*W[:3])
     info["input_vanishing"] = exact_vanishing(info.pop("_products"), info.pop("_norms"), a, b)
     rat = [n for n in CONDITIONS if condition_value(n, params) == 0]
     info["rationalised_vanishing"] = rat
@@ -404,9 +403,7 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
                                   "replaced by rational unit bearings within max_angle_rad, and the "
                                   "rationalised scene is solved exactly"}
     p, q, r = (2 * la.dot(used[i], used[j]) / rational_sqrt(N[i] * N[j]) for i, j in ((1, 2), (0, 2), (0, 1)))
-    A, B, C = W[:3]
-    c2 = la.norm2(la.sub(B, A))
-    params = (p, q, r, la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2)
+    params = (p, q, r, *side_parameters(*W[:3]))
     if rationalised is not None:
         _compare_strata(rationalised, params, W)
         if rationalised["strata_lost"]:

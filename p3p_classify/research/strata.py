@@ -14,6 +14,8 @@ import random as _random
 
 from flint import fmpq
 
+from p3p_classify.table.formulas import sides_through, v_value
+
 __all__ = ["SAMPLERS", "small_rational", "cos_pair", "through_point", "double_point"]
 
 
@@ -104,14 +106,13 @@ def through_point(rng: _random.Random, x=None, y=None):
         x0 = x if x is not None else small_rational(rng, -6, 6, 7)
         y0 = y if y is not None else small_rational(rng, -6, 6, 7)
         p, q, r = (small_rational(rng, -3, 3, 7) for _ in range(3))
-        v = x0 * x0 + y0 * y0 - r * x0 * y0
-        if v != 0:
-            return (p, q, r, (y0 * y0 - p * y0 + 1) / v, (x0 * x0 - q * x0 + 1) / v), (x0, y0)
+        if v_value(x0, y0, r) != 0:
+            return (p, q, r, *sides_through(x0, y0, p, q, r)), (x0, y0)
 
 
 def _jacobian_scaled(x, y, p, q, r):
     """v^2 det J(p1, p2) at (x, y), with a, b eliminated as in :func:`through_point` (bilinear in p, q)."""
-    v = x * x + y * y - r * x * y
+    v = v_value(x, y, r)
     A, B = y * y - p * y + 1, x * x - q * x + 1            # a = A / v, b = B / v
     return (A * B * (r * y - 2 * x) * (r * x - 2 * y)
             - (2 * (v - A) * y - p * v + A * r * x) * (2 * (v - B) * x - q * v + B * r * y))
@@ -127,7 +128,7 @@ def double_point(rng: _random.Random, positive: bool = True):
     while True:
         x, y = small_rational(rng, lo, 4, 6), small_rational(rng, lo, 4, 6)
         r, p = small_rational(rng, -2, 2, 7), small_rational(rng, -3, 3, 7)
-        if x == 0 or y == 0 or x * x + y * y - r * x * y == 0:
+        if x == 0 or y == 0 or v_value(x, y, r) == 0:
             continue
         def f(pp, qq, x=x, y=y, r=r):
             return _jacobian_scaled(x, y, pp, qq, r)
@@ -137,9 +138,7 @@ def double_point(rng: _random.Random, positive: bool = True):
         if alpha * p + gamma == 0:
             continue
         q = -(beta * p + delta) / (alpha * p + gamma)
-        v = x * x + y * y - r * x * y
-        a, b = (y * y - p * y + 1) / v, (x * x - q * x + 1) / v
-        return (p, q, r, a, b), (x, y)
+        return (p, q, r, *sides_through(x, y, p, q, r)), (x, y)
 
 
 SAMPLERS = {

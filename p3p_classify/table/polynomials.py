@@ -19,7 +19,8 @@ from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 from p3p_classify.table.decomposition import FREE, PARAMETERS, POLYNOMIALS, UNKNOWNS
 from p3p_classify.table.text import flint_namespace
 
-__all__ = ["ParametricPolynomial", "compiled", "condition_value", "point", "XY", "full_polynomial", "es_polynomials"]
+__all__ = ["ParametricPolynomial", "compiled", "condition_value", "point", "XY", "full_polynomial", "es_polynomials",
+           "IntegerEvaluator", "integer_evaluator", "coefficient_function"]
 
 _PARAMS = fmpq_mpoly_ctx.get(PARAMETERS, "lex")
 XY = fmpq_mpoly_ctx.get(UNKNOWNS, "lex")   # specialised bivariate polynomials live here
@@ -36,7 +37,10 @@ def full_polynomial(name: str):
 
 
 class ParametricPolynomial:
-    """``sum c_ij(p,q,r,a,b) x^i y^j`` with the c_ij precompiled for evaluation."""
+    """``sum c_ij(p,q,r,a,b) x^i y^j`` with the c_ij precompiled for evaluation.
+
+    ``terms`` lists ``(i, j, c_ij)`` with c_ij an fmpq_mpoly in (p, q, r, a, b).
+    """
 
     def __init__(self, name: str):
         self.name = name
@@ -48,6 +52,7 @@ class ParametricPolynomial:
         self.degree_y = max((j for _, j, _ in self.terms), default=0)
 
     def coefficients(self, params) -> dict[tuple[int, int], fmpq]:
+        """The nonzero coefficients ``{(i, j): c_ij(params)}`` at a parameter point."""
         out = {}
         for i, j, c in self.terms:
             v = c(*params)
@@ -89,6 +94,7 @@ class ParametricPolynomial:
 
 @lru_cache(maxsize=None)
 def compiled(name: str) -> ParametricPolynomial:
+    """The named table polynomial as a (cached) :class:`ParametricPolynomial`."""
     if name == FREE:
         raise ValueError("FREE is not a polynomial")
     return ParametricPolynomial(name)
@@ -113,12 +119,16 @@ class IntegerEvaluator:
     """Straight-line integer code for a list of parameter-only names of the table.
 
     ``evaluate(params)`` returns ``(den, values)`` with ``values[i] = den**degrees[i] * f_i(params)``.
+    ``pad_to`` maps a name to a degree to homogenise it to; ``definitions`` maps further names
+    (not in the table) to their polynomials in (p, q, r, a, b) (flint mpolys with integer
+    coefficients; the first five exponents are read), which are compiled by expansion.
     """
 
-    def __init__(self, names: tuple, pad_to: dict | None = None):
+    def __init__(self, names: tuple, pad_to: dict | None = None, definitions: dict | None = None):
         import ast
         self.names = tuple(names)
         pad_to = dict(pad_to or {})
+        definitions = dict(definitions or {})
         lines: list[str] = []
         memo: dict[str, str] = {}
         degree_of: dict[str, int] = {}
@@ -215,8 +225,8 @@ class IntegerEvaluator:
             if name in PARAMETERS:
                 var_of[name], degree_of[name] = f"V{PARAMETERS.index(name)}", 1
                 return
-            if expanded(name):
-                poly = full_polynomial(name)
+            if name in definitions or expanded(name):
+                poly = definitions[name] if name in definitions else full_polynomial(name)
                 deg = max(sum(e[:5]) for e in poly.to_dict())
                 terms = {tuple(e[:5]) + (deg - sum(e[:5]),): int(c) for e, c in poly.to_dict().items()}
                 var_of[name], degree_of[name] = horner(terms, tuple(range(6))), deg
@@ -261,6 +271,42 @@ class IntegerEvaluator:
 def integer_evaluator(names: tuple, pad: tuple = ()) -> IntegerEvaluator:
     """A cached :class:`IntegerEvaluator` (``pad``: pairs (name, degree) to homogenise to)."""
     return IntegerEvaluator(names, dict(pad))
+
+
+def _monomial_code(coeff: int, exps) -> str:
+    factors = [v if e == 1 else f"{v}**{e}" for v, e in zip(PARAMETERS, exps) if e]
+    if not factors:
+        return str(coeff)
+    head = "" if coeff == 1 else "-" if coeff == -1 else f"{coeff}*"
+    return head + "*".join(factors)
+
+
+@lru_cache(maxsize=None)
+def coefficient_function(name: str):
+    """The coefficients of the named polynomial in Q[x][y] as one compiled function of the parameters.
+
+    Returns ``(f, widths)``: ``f(p, q, r, a, b)`` is the flat tuple of the exact values (fmpq for
+    fmpq arguments) of the coefficients of y^0 (as a polynomial in x: constant first, ``widths[0]``
+    of them), then of y^1 (``widths[1]``), ...  Meant for small polynomials (the code is the
+    expanded coefficients, evaluated term by term).
+
+    >>> f, widths = coefficient_function("L")        # b (r x - p) y + (1 - a - b) x^2 + q (a - 1) x + 1 - a + b
+    >>> widths, f(*point(1, 2, 3, "1/2", 5))
+    ((3, 2), (11/2, -1, -9/2, -5, 15))
+    """
+    P = compiled(name)
+    by_key = {(i, j): c for i, j, c in P.terms}
+    widths = tuple(1 + max(i for i, jj, _ in P.terms if jj == j) if any(jj == j for _, jj, _ in P.terms) else 0
+                   for j in range(P.degree_y + 1))
+    codes = []
+    for j, width in enumerate(widths):
+        for i in range(width):
+            c = by_key.get((i, j))
+            monomials = [] if c is None else [_monomial_code(int(k), e) for e, k in c.to_dict().items()]
+            codes.append(" + ".join(monomials).replace("+ -", "- ") or "0")
+    source = f"lambda {', '.join(PARAMETERS)}: ({', '.join(codes)},)"
+    f = eval(compile(source, f"<coefficients of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
+    return f, widths
 
 
 def es_polynomials(params):
