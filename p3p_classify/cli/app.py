@@ -48,7 +48,7 @@ def _cmd_solve(ns) -> int:
     print(f"components      {d['components']}   triangular sets {d['triangular_sets']}")
     print(f"vanishing       {', '.join(d['vanishing']) or '-'}")
     print(f"solutions       {d['n_complex']} complex, {d['n_real']} real, {len(d['solutions'])} physical"
-          + ("   INFINITE: curve(s) " + ", ".join(d["curves"]) if d["infinite"] else ""))
+          + ("   INFINITE: curve(s) " + ", ".join(c["equation"] for c in d["curves"]) if d["infinite"] else ""))
     for i, s in enumerate(d["solutions"]):
         print(f"  [{i}] x = {s['x']}\n      y = {s['y']}   multiplicity {s['multiplicity']}")
     failed = d["realizable"]["failed"]

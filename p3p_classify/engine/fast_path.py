@@ -10,12 +10,13 @@ What it reads from the table, once per table text (:func:`main_branch`):
 * f's coefficients: each must be one of the table's named conditions (TS1: R's a0..a4), so the
   classifier's exact values serve at no cost; f must be Res_y(p1, p2), checked exactly, because
   the multiplicity argument below needs it;
-* g must be linear in y with a y-coefficient g1 that is a named condition free of x (TS1: Y1 =
-  b0 y + S Q with b0 = b K^2).  For y itself the fast path takes the table polynomial
-  h = h1 y + h0 with the fewest terms such that h1 g - g1 h is a multiple of f (checked exactly
-  by division): at a root x0 of f with g1 != 0 and h1(x0) != 0, g(x0, y) = 0 exactly when
-  h(x0, y) = 0.  On the present table h is L = b p1 + (1 - a) p2 (5 small coefficients instead of
-  Y1's 279 terms); h1(x0) != 0 is certified by a ball at each root.
+* g must be linear in y.  When its y-coefficient g1 is a named condition free of x (TS1: Y1 =
+  b0 y + S Q with b0 = b K^2; b0 != 0 is then checked exactly per instance), the fast path takes
+  for y the table polynomial h = h1 y + h0 with the fewest terms such that h1 g - g1 h is a
+  multiple of f (checked exactly by division): at a root x0 of f with g1 != 0 and h1(x0) != 0,
+  g(x0, y) = 0 exactly when h(x0, y) = 0.  On the present table h is L = b p1 + (1 - a) p2 (5 small
+  coefficients instead of Y1's 279 terms).  Otherwise h = g.  h1(x0) != 0 is certified by a ball
+  at each root.
 
 Why the answer is complete and exact: if f has degree 4 and is squarefree (nonzero
 discriminant, decided exactly by :func:`~p3p_classify.exact.algebraic.certified_real_roots`), ES
@@ -56,7 +57,7 @@ class MainBranch:
 
     row: TriangularSet
     quartic: tuple          # condition names of f's coefficients, x^4 first
-    y_init: str             # condition name of g's y-coefficient g1
+    y_init: str | None      # condition name of g's y-coefficient g1 (None: g1 depends on x, h = g)
     y_equation: str         # the table polynomial h (linear in y) that gives y
     pad: tuple              # powers of den that bring the classifier's quartic integers to one degree
     index: tuple = field(repr=False, default=())         # positions of the quartic's names in the values
@@ -103,10 +104,10 @@ def _read(row: TriangularSet) -> MainBranch | None:
         return None
     g1 = _part(g, _Y, 1)
     y_init = _condition_named(g1, ns) if _degree(g1, _X) == 0 else None
-    if y_init is None:
-        return None
-    best = None
-    for name in POLYNOMIALS:
+    # g1 != 0 at the roots: a named condition is checked exactly per instance; otherwise y comes from g
+    # itself, whose h1 = g1 is certified nonzero at each root by its ball
+    best = None if y_init is not None else g_name
+    for name in (POLYNOMIALS if y_init is not None else ()):
         h = ns[name]
         if _degree(h, _Y) != 1 or (best is not None and len(h.to_dict()) >= len(ns[best].to_dict())):
             continue
@@ -131,7 +132,7 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
     are left to the caller.
     """
     mb = main_branch()
-    if mb is None or values.integer(mb.y_init) == 0:
+    if mb is None or (mb.y_init is not None and values.integer(mb.y_init) == 0):
         return None
     # f's coefficients from the classifier: den^deg(c) * c, brought to one power of den
     den, ints = values.den, values.ints

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx
 
+from p3p_classify.errors import InternalError, PrecisionError
 from p3p_classify.exact.algebraic import BASE_PREC, eval_q, precision
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import es_polynomials
@@ -21,6 +22,7 @@ _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 
 def jacobian(P1, P2):
+    """det of the Jacobian of (P1, P2) with respect to (x, y), as a polynomial."""
     return P1.derivative("x") * P2.derivative("y") - P1.derivative("y") * P2.derivative("x")
 
 
@@ -54,7 +56,7 @@ def intersection_multiplicities(params, points) -> None:
         for pt in singular:
             pt.multiplicity = _which_factor(sqf, pt, t)
         return
-    raise ArithmeticError("no separating shear found")
+    raise InternalError(f"no separating shear found among 10 at {params}")
 
 
 def _y2_constant(S) -> bool:
@@ -73,7 +75,7 @@ def _which_factor(sqf, pt, t) -> int:
             return hits[0]
         prec *= 2
         if prec > 1 << 16:
-            raise ArithmeticError("could not separate sheared resultant factors")
+            raise PrecisionError("the sheared resultant's factors do not separate at 2^16 bits")
 
 
 # ---- isolated solutions next to a curve of solutions ------------------------------------------------
@@ -90,5 +92,5 @@ def isolated_multiplicities(params, points) -> None:
     J = in_y(jacobian(P1, P2))
     for pt in points:
         if pt.vanishes(J):
-            raise ArithmeticError(f"singular isolated solution next to a curve at {params}")
+            raise InternalError(f"singular isolated solution next to a curve at {params} (proved impossible)")
         pt.multiplicity = 1

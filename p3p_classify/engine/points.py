@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from flint import acb, fmpq_poly
 
+from p3p_classify.errors import PrecisionError
 from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
@@ -322,5 +323,5 @@ class CertifiedPoint(Point):
                 return xs, ball_to_decimal(yb.real, n)
             prec *= 2
             if prec > 1 << 16:
-                raise ArithmeticError("could not reach the requested accuracy")
+                raise PrecisionError(f"{n} digits of y not reached at 2^16 bits")
             _, yb = self.balls(prec)

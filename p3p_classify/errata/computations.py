@@ -1385,7 +1385,7 @@ class _Record:
 
 def _run_family(job):
     family, seed, n_random, n_climb = job
-    from p3p_classify.engine.physical import realizability
+    from p3p_classify.engine.physical import scene_conditions
     rng = random.Random(f"{seed}:{family}")
     rec = _Record()
     best: dict = {}      # (set, realizable?) -> (count, free)
@@ -1394,7 +1394,7 @@ def _run_family(job):
         for _ in range(20):                       # bias: retry a few times for a realizable scene
             free = _draw_free(family, rng)
             params = _build(family, free)
-            if params is not None and realizability(params)["realizable"]:
+            if params is not None and not scene_conditions(params)["failed"]:
                 break
         if params is None:
             continue
@@ -1417,7 +1417,7 @@ def _run_family(job):
             params = _build(family, cand)
             if params is None:
                 continue
-            if flag and not realizability(params)["realizable"]:
+            if flag and scene_conditions(params)["failed"]:
                 continue
             out = rec.add(params, f"family {family!r}, seed {seed}, climb {ts}{' realizable' if flag else ''} step {j}")
             if out is None:

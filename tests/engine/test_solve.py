@@ -7,6 +7,7 @@ from flint import fmpq
 from p3p_classify.exact.rationals import InputError
 from p3p_classify.verify.oracle import check_against_oracle
 from p3p_classify.engine.solve import solve
+from p3p_classify.table.formulas import sides_through, v_value
 
 
 def test_issue_example_multiplicity_is_not_resultant_multiplicity():
@@ -20,6 +21,7 @@ def test_issue_example_multiplicity_is_not_resultant_multiplicity():
 def test_curve_of_solutions_is_reported():
     res = solve(-1, 1, 1, 1, 1, verify=True)
     assert res.infinite and res.curves == ["x - y - 1"]
+    assert res.curves[0].equation == "x - y - 1" and res.curves[0].physical      # (x, x - 1) for x > 1
 
 
 def test_k_zero_reports_two_components():
@@ -99,7 +101,7 @@ def test_real_root_count_and_certified_roots_match_exact_isolation():
 
 def test_generic_scene_uses_fast_path_and_materialises_lazily():
     res = solve("1558/7029", "19506/10153", "7814/14157", "17555016908/15000696323", "777528675/15000696323")
-    assert res._points is None                          # answered by the certified fast path
+    assert res.route == "fast path"
     assert (res.n_complex, res.n_real, len(res.solutions)) == (4, 2, 2)
     x, y = res.solutions[1].digits(30)
     assert (x, y) == ("1.05263157894736842105263157895", "1.08421052631578947368421052632")   # 20/19, 103/95
@@ -116,29 +118,8 @@ def test_fast_path_falls_back_on_a_double_root():
     from p3p_classify.research.strata import double_point
     pt, (x, y) = double_point(random.Random(2))
     res = solve(*pt, verify=True)
-    assert res._points is not None
+    assert res.route == "exact"
     assert max(p.multiplicity for p in res.points) >= 2
-
-
-def test_realizability_paths_agree_on_every_stratum():
-    """The classifier-reuse path, the standalone path and a direct fmpq reading agree exactly."""
-    import random
-
-    from p3p_classify.engine.classify import classify_point
-    from p3p_classify.engine.physical import realizability
-    from p3p_classify.research.strata import SAMPLERS
-    rng = random.Random(5)
-    for name, sampler in SAMPLERS.items():
-        for _ in range(40):
-            pt = sampler(rng)
-            p, q, r, a, b = pt
-            direct = {"coplanar_rays": 4 - p * p - q * q - r * r + p * q * r == 0,
-                      "angles_in_open_interval": all(-2 < v < 2 for v in (p, q, r)),
-                      "seed_I0_nonzero": p * p + q * q + r * r - p * q * r - 1 != 0,
-                      "triangle_inequalities": a > 0 and b > 0 and 2 * (a * b + a + b) - a * a - b * b - 1 > 0}
-            alone = realizability(pt)
-            assert realizability(pt, classify_point(pt).values) == alone, name
-            assert {k: alone[k] for k in direct} == direct, name
 
 
 # ---- adversarial inputs (review of issue 3) --------------------------------------------------------
@@ -146,7 +127,7 @@ def test_realizability_paths_agree_on_every_stratum():
 def _two_rational_points(r, P1, P2):
     """(p, q, r, a, b) with the two rational solutions P1, P2 (p1, p2 are linear in (a, p) and (b, q))."""
     (x1, y1), (x2, y2) = P1, P2
-    v1, v2 = x1 * x1 + y1 * y1 - r * x1 * y1, x2 * x2 + y2 * y2 - r * x2 * y2
+    v1, v2 = v_value(x1, y1, r), v_value(x2, y2, r)
 
     def solve2(a11, a12, b1, a21, a22, b2):
         det = a11 * a22 - a12 * a21
@@ -298,8 +279,7 @@ def test_distances_are_correct_digits_and_refuse_v_not_positive():
     x = y = fmpq(1)
     p, q = fmpq(1, 3), fmpq(1, 5)
     for r, ok in ((fmpq(2) - fmpq(1, 10 ** 40), True), (fmpq(2) + fmpq(1, 10 ** 40), False)):
-        v = x * x + y * y - r * x * y
-        res = solve(p, q, r, (y * y - p * y + 1) / v, (x * x - q * x + 1) / v)
+        res = solve(p, q, r, *sides_through(x, y, p, q, r))
         pt = next(s for s in res.real_solutions if s.x.rational == 1 and s.y.rational == 1)
         if ok:
             assert res.distances(pt, 30) == ("1" + "0" * 20 + "." + "0" * 9,) * 3    # 1 / sqrt(1e-40)
@@ -313,9 +293,8 @@ def test_distances_are_correct_digits_and_refuse_v_not_positive():
 
 def test_table1_bound_exceeded_is_loud(monkeypatch):
     import dataclasses
-    import importlib
-    S = importlib.import_module("p3p_classify.engine.solve")
-    monkeypatch.setitem(S.TABLE_BY_NAME, "TS1", dataclasses.replace(S.TABLE_BY_NAME["TS1"], bound=3))
+    from p3p_classify.engine import classify
+    monkeypatch.setitem(classify.TABLE_BY_NAME, "TS1", dataclasses.replace(classify.TABLE_BY_NAME["TS1"], bound=3))
     with pytest.warns(RuntimeWarning, match="TABLE 1 BOUND EXCEEDED"):
         res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4")
     assert res.table1[0]["exceeded"] and any("EXCEEDED" in w for w in res.warnings)

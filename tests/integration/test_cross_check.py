@@ -14,7 +14,6 @@ otherwise); at least one set must apply; no Table 1 bound may be exceeded.  Cate
 * near-degenerate instances (almost double roots, roots or v almost 0, huge or tiny parameters):
   engine, exact route and oracle agree.
 """
-import importlib
 import random
 
 import pytest
@@ -23,8 +22,8 @@ from flint import fmpq
 from p3p_classify.io.report import result_to_dict
 from p3p_classify.engine.solve import solve_point
 from p3p_classify.research.strata import SAMPLERS, double_point, through_point
-
-solve_module = importlib.import_module("p3p_classify.engine.solve")
+from p3p_classify.table.formulas import sides_through, v_value
+from p3p_classify.table.polynomials import es_polynomials
 
 N_DEFAULT = 200
 COUNTS = {"strata": N_DEFAULT * len(SAMPLERS), "scenes": 1000, "through a point": 1000, "double solutions": 1000,
@@ -109,22 +108,19 @@ def test_double_solutions_have_multiplicity_at_least_two():
 
 def test_fast_path_agrees_with_exact_route_digit_for_digit():
     """Same counts, same physical solutions, same 30 digits, same exact numbers."""
-    from p3p_classify.engine.classify import classify_point
     rng = random.Random(17)
     pts = [pt for pt, _ in _scenes(COUNTS["fast vs exact route"] // 2, seed=3)]
     pts += [tuple(fmpq(rng.randint(-40, 40), rng.randint(1, 12)) for _ in range(5))
             for _ in range(COUNTS["fast vs exact route"] - len(pts))]
     fast_count = 0
     for pt in pts:
-        cls = classify_point(pt)
-        fast = solve_module._main_branch_fast(pt, cls) if cls.sets == ["TS1"] else None
-        if fast is None:
+        fast = solve_point(pt)
+        if fast.route != "fast path":
             continue
         fast_count += 1
-        exact = solve_module._solve_exact(pt, cls)
+        exact = solve_point(pt, fast_path=False)
+        assert exact.route == "exact"
         assert (fast.n_complex, fast.n_real) == (exact.n_complex, exact.n_real), pt
-        for res in (fast, exact):
-            res.realizable, res.table1 = {}, []
         assert result_to_dict(fast, 30) == result_to_dict(exact, 30), pt
         for a in fast.points:
             assert sum(a.x.equals(b.x) and a.y.equals(b.y) and a.multiplicity == b.multiplicity
@@ -145,7 +141,6 @@ def test_samplers_land_on_their_strata():
 
 def test_double_point_sampler_vanishes_the_jacobian():
     from p3p_classify.engine.multiplicity import jacobian
-    from p3p_classify.engine.solve import es_polynomials
     rng = random.Random(1)
     for _ in range(50):
         pt, (x, y) = double_point(rng)
@@ -177,8 +172,7 @@ def _near_v_zero(rng):
             continue
         r = (x * x + y * y) / (x * y) + rng.choice(_EPS) * rng.choice((1, -1))
         p, q = small_rational(rng, -3, 3, 7), small_rational(rng, -3, 3, 7)
-        v = x * x + y * y - r * x * y
-        return p, q, r, (y * y - p * y + 1) / v, (x * x - q * x + 1) / v
+        return (p, q, r, *sides_through(x, y, p, q, r))
 
 
 def _huge_tiny(rng):
@@ -198,22 +192,61 @@ NEAR_DEGENERATE = {
 }
 
 
+def _oracle_physical_digits(params, digits):
+    """The physical solutions by the independent route, as sorted (x, y) decimals of ``digits`` digits.
+
+    x, y > 0 by exact signs; v > 0 by balls refined until they decide (v = 0 does not occur in
+    these families: the engine would then report the solution as not physical, and the
+    comparison below fails).
+    """
+    from flint import arb
+    from p3p_classify.exact.algebraic import precision
+    from p3p_classify.verify.oracle import oracle_solutions
+    out = []
+    for x, y, _ in oracle_solutions(*es_polynomials(params)):
+        if not (x.is_real and y.is_real) or x.sign() <= 0 or y.sign() <= 0:
+            continue
+        prec = 64
+        while True:
+            with precision(prec):
+                v = v_value(x.real_ball(prec), y.real_ball(prec), arb(params[2]))
+            if v > 0 or v < 0:
+                break
+            prec *= 2
+            assert prec < 1 << 16, params
+        if v > 0:
+            out.append((x, y))
+    return [(x.digits(digits), y.digits(digits)) for x, y in out]
+
+
 def _near_degenerate(name, n, seed):
-    from p3p_classify.engine.classify import classify_point
     rng = random.Random(seed)
+    routes = {"fast path": 0, "exact": 0}
     for _ in range(n):
         pt = NEAR_DEGENERATE[name](rng)
-        res = _check(pt)
-        exact = solve_module._solve_exact(pt, classify_point(pt))
-        exact.realizable, exact.table1 = res.realizable, res.table1
-        got, want = result_to_dict(res, 30), result_to_dict(exact, 30)
-        want["warnings"] = got["warnings"]
-        assert got == want, pt
+        res = _check(pt)                     # engine vs oracle: every complex solution and multiplicity
+        routes[res.route] += 1
+        if res.route == "fast path":         # fast path vs exact route: the whole record, digit for digit
+            exact = solve_point(pt, fast_path=False)
+            got, want = result_to_dict(res, 30), result_to_dict(exact, 30)
+            assert got == want, pt
+        else:                                # exact route vs oracle: the physical solutions' digits
+            got = [(s["x"], s["y"]) for s in result_to_dict(res, 30)["solutions"]]
+            assert sorted(got) == sorted(_oracle_physical_digits(pt, 30)), pt
+    return routes
 
 
 @pytest.mark.parametrize("name", list(NEAR_DEGENERATE))
 def test_near_degenerate_instances_agree_with_exact_route_and_oracle(name):
     _near_degenerate(name, 15, seed=11)
+
+
+def test_near_degenerate_families_reach_both_routes():
+    routes = {"fast path": 0, "exact": 0}
+    for name in NEAR_DEGENERATE:
+        for k, v in _near_degenerate(name, 15, seed=11).items():
+            routes[k] += v
+    assert routes["fast path"] > 0 and routes["exact"] > 0, routes
 
 
 @pytest.mark.slow
