@@ -91,17 +91,20 @@ class Point:
     # -- values -------------------------------------------------------------------------
     @property
     def y(self) -> AlgebraicNumber:
+        """y as an exact algebraic number (from ``y_of_x`` when y lies in Q(x))."""
         if self._y is None:
             self._y = image(self.y_of_x, self.x)
         return self._y
 
     @property
     def is_real(self) -> bool:
+        """Whether both coordinates are real (decided exactly)."""
         if not self.x.is_real:
             return False
         return True if self.y_of_x is not None else self.y.is_real
 
     def balls(self, prec: int = BASE_PREC):
+        """Complex balls (x, y) at about ``prec`` bits."""
         xb = self.x.ball(prec)
         if self.y_of_x is not None:
             with precision(prec):
@@ -175,6 +178,7 @@ class Point:
             prec *= 2
 
     def same_as(self, other: "Point") -> bool:
+        """Exactly: is ``other`` the same solution?"""
         if not self.x.equals(other.x):
             return False
         if self.y_of_x is not None and other.y_of_x is not None:
@@ -182,6 +186,7 @@ class Point:
         return self.y.equals(other.y)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
+        """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
         return self.x.digits(n), self.y.digits(n) if self.y_of_x is None else _lin_digits(self, n)
 
     def __repr__(self) -> str:
@@ -240,12 +245,14 @@ class CertifiedPoint(Point):
     # -- exact forms, lazily --------------------------------------------------------------
     @property
     def phi(self) -> fmpq_poly:
+        """The minimal polynomial of x (factorised from the quartic on first use)."""
         if self._phi is None:
             self._phi = fmpq_poly(self.x.poly)
         return self._phi
 
     @property
     def y_of_x(self):
+        """h in Q[x] reduced mod phi with y = h(x) (computed on first use)."""
         if self._y_of_x is None:
             phi = self.phi
             num = -fmpq_poly(list(self._h0)) % phi
@@ -254,6 +261,7 @@ class CertifiedPoint(Point):
 
     @property
     def y(self) -> AlgebraicNumber:
+        """y as an exact algebraic number (a rational one without any factorisation)."""
         if self._y is None:
             rat = self.y_rational()
             if rat is not None:
@@ -289,9 +297,11 @@ class CertifiedPoint(Point):
     # -- values -------------------------------------------------------------------------
     @property
     def is_real(self) -> bool:
+        """Always True: the fast path certifies real roots only."""
         return True
 
     def balls(self, prec: int = BASE_PREC):
+        """Balls (x, y) at ``prec`` bits or better, y refined from x when needed."""
         have, yb = self._yball
         if prec <= have:
             return self.x.ball(have), yb
@@ -302,9 +312,11 @@ class CertifiedPoint(Point):
         return xb, yb
 
     def same_as(self, other: "Point") -> bool:
+        """Exactly: is ``other`` the same solution?"""
         return self is other or super().same_as(other)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
+        """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
         from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
         x = self.x
         xr = x.rational
@@ -312,7 +324,7 @@ class CertifiedPoint(Point):
         if xr is not None:
             xs = rational_digits(xr, n)
         else:
-            xb = x._ball.real
+            xb = x.ball(BASE_PREC).real      # the certified enclosure (no refinement at this precision)
             xs = ball_to_decimal(xb, n) if xb.rel_accuracy_bits() > need else x.digits(n)
         yr = self.y_rational()
         if yr is not None:

@@ -200,21 +200,21 @@ def test_huge_and_tiny_parameters_finish(params):
 def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
     import random
     from flint import ctx, fmpz_poly
-    from p3p_classify.exact.algebraic import _isolate_spread
+    from p3p_classify.exact.algebraic import roots_of
     rng = random.Random(1)
     for _ in range(150):
         c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))
         f = fmpz_poly(list(c))
         if c[-1] == 0 or c[0] == 0 or f.gcd(f.derivative()).degree() > 0:
             continue
-        mine = _isolate_spread(c, 64)
+        mine = [z.ball(64) for z in roots_of(f)]
         old = ctx.prec
         ctx.prec = 64
         try:
             ref = [z for z, _ in f.complex_roots()]
         finally:
             ctx.prec = old
-        assert mine is not None and len(mine) == len(ref)
+        assert len(mine) == len(ref)
         for z in mine:
             hits = [w for w in ref if w.overlaps(z)]
             assert len(hits) == 1
