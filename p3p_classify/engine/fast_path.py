@@ -5,7 +5,7 @@ the only applying set, every solution of ES is a root x of f with the y that g g
 path certifies the real roots of f with balls instead of factorising, and falls back (returns
 None) whenever anything is undecided; the generic solver then answers by the exact route.
 
-What it reads from the table, once per table text (:func:`main_branch`):
+What it reads from the table's row, once per row object (:func:`main_branch`):
 
 * f's coefficients: each must be one of the table's named conditions (TS1: R's a0..a4), so the
   classifier's exact values serve at no cost; f must be Res_y(p1, p2), checked exactly, because
