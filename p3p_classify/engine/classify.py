@@ -40,8 +40,14 @@ SEED_CONDITIONS = {"I0": "I0", "I1": "a0", "I2": "b0", "I3": "a5", "I5": "r", "I
 
 
 def condition_evaluator():
-    """The compiled evaluator of every named condition of the table."""
-    return integer_evaluator(CONDITIONS)
+    """The compiled evaluator of every named condition of the table (built once)."""
+    global _EVALUATOR
+    if _EVALUATOR is None:
+        _EVALUATOR = integer_evaluator(CONDITIONS)
+    return _EVALUATOR
+
+
+_EVALUATOR = None
 
 
 class ConditionValues(Mapping):
@@ -58,6 +64,10 @@ class ConditionValues(Mapping):
     def integer(self, name: str) -> int:
         """``den^deg * value`` (same sign and zero-ness as the value)."""
         return self.ints[self._ev.index[name]]
+
+    def pick(self, names: tuple) -> tuple:
+        """:meth:`integer` of each of ``names`` (a tuple of two or more), at once."""
+        return self._ev.getter(names)(self.ints)
 
     def degree(self, name: str) -> int:
         """The power ``deg`` of ``den`` in :meth:`integer` for this name."""

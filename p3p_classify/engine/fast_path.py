@@ -60,7 +60,7 @@ class MainBranch:
     y_init: str | None      # condition name of g's y-coefficient g1 (None: g1 depends on x, h = g)
     y_equation: str         # the table polynomial h (linear in y) that gives y
     pad: tuple              # powers of den that bring the classifier's quartic integers to one degree
-    index: tuple = field(repr=False, default=())         # positions of the quartic's names in the values
+    top_pad: int = field(repr=False, default=0)          # max(pad)
     y_coefficients: object = field(repr=False, default=None)  # compiled coefficients of h0, then h1
     y_split: int = 0                                     # how many of them belong to h0
 
@@ -114,11 +114,10 @@ def _read(row: TriangularSet) -> MainBranch | None:
         if divmod(_part(h, _Y, 1) * g - g1 * h, f)[1] == 0:
             best = name
     ev = condition_evaluator()
-    index = tuple(ev.index[n] for n in quartic)
-    deg = [int(ev.degrees[i]) for i in index]
+    deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
-    return MainBranch(row, quartic, y_init, best, tuple(max(deg) - d for d in deg), index, y_coefficients,
-                      widths[0])
+    pad = tuple(max(deg) - d for d in deg)
+    return MainBranch(row, quartic, y_init, best, pad, max(pad), y_coefficients, widths[0])
 
 
 def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
@@ -135,10 +134,13 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
     if mb is None or (mb.y_init is not None and values.integer(mb.y_init) == 0):
         return None
     # f's coefficients from the classifier: den^deg(c) * c, brought to one power of den
-    den, ints = values.den, values.ints
-    coeffs = [ints[i] * den ** k if k else ints[i] for i, k in zip(mb.index, mb.pad)]
+    den = values.den
+    powers = [1, den]
+    while len(powers) <= mb.top_pad:
+        powers.append(powers[-1] * den)
+    coeffs = [c * powers[k] if k else c for c, k in zip(values.pick(mb.quartic), mb.pad)]
     g = gcd(*coeffs)
-    coeffs = tuple(c // g for c in coeffs) if g > 1 else tuple(coeffs)
+    coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
     if coeffs[0] == 0:
         return None
     # h = h1(x) y + h0(x): y = -h0(x) / h1(x) (exact fmpq coefficients, constant first)

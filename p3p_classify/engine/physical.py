@@ -79,10 +79,12 @@ def is_physical(pt, r) -> bool:
 
 def ball_physical(x: arb, y: arb, r: arb) -> bool | None:
     """The physical test on real balls x, y and a ball r (at the caller's precision): None where undecided."""
-    v = v_value(x, y, r)
-    return physical_verdict((True if x > 0 else False if x <= 0 else None,
-                             True if y > 0 else False if y <= 0 else None,
-                             True if v > 0 else False if v <= 0 else None))
+    px = True if x > 0 else False if x <= 0 else None
+    py = True if y > 0 else False if y <= 0 else None
+    if px and py:       # v only matters now
+        v = v_value(x, y, r)
+        return physical_verdict((px, py, True if v > 0 else False if v <= 0 else None))
+    return physical_verdict((px, py))
 
 
 # ---- curves of solutions --------------------------------------------------------------------------
@@ -165,7 +167,7 @@ def scene_conditions(params, values=None) -> dict:
     Returns ``{name: bool}`` for every name of :data:`SCENE_CONDITIONS`, ``"angle_conditions"``
     (angles in (0, pi) and Gram determinant >= 0) and ``"failed"`` (the failed names, in that
     order).  ``values`` may be the classifier's exact condition values (anything with ``den``
-    and ``integer(name)``, see :class:`p3p_classify.engine.classify.ConditionValues`): G is then
+    and ``pick(names)``, see :class:`p3p_classify.engine.classify.ConditionValues`): G is then
     reused instead of recomputed.  All tests run on integers scaled by powers of a common
     denominator d > 0, which keeps every sign.
 
@@ -181,12 +183,14 @@ def scene_conditions(params, values=None) -> dict:
     return rep
 
 
+_NAMES = ("p", "q", "r", "a", "b", "G")
+
+
 def _holds(params, values) -> tuple:
     """The truth of each of :data:`SCENE_CONDITIONS`, in order (see :func:`scene_conditions`)."""
     if values is not None:
         d = values.den
-        P, Q, R, A, B = (values.integer(n) for n in ("p", "q", "r", "a", "b"))
-        G = values.integer("G")
+        P, Q, R, A, B, G = values.pick(_NAMES)
     else:
         d, P, Q, R, A, B, G = _scaled_integers(params)
     sides = A > 0 and B > 0

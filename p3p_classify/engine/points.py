@@ -22,8 +22,9 @@ def horner(coeffs, x):
 
     A single coefficient is returned as it is.
     """
-    acc = coeffs[-1]
-    for c in reversed(coeffs[:-1]):
+    terms = reversed(coeffs)
+    acc = next(terms)
+    for c in terms:
         acc = acc * x + c
     return acc
 

@@ -129,7 +129,8 @@ class SolveResult:
     @property
     def has_physical_solution(self) -> bool:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
-        return bool(self.solutions) or any(c.physical for c in self.curves)
+        sols = self._solutions if self._solutions is not None else self.solutions
+        return bool(sols) or any(c.physical for c in self.curves)
 
     def distances(self, pt: Point, digits: int = 30):
         """(X/c', Y/c', Z/c') as decimal strings with ``digits`` correct significant digits:
@@ -310,12 +311,10 @@ def solve_point(params: tuple, verify: bool = False, fast_path: bool = True) -> 
     cls = classify_point(params)
     if not cls.sets:
         raise InternalError(f"no triangular set applies at {params}: the table is incomplete")
-    result = None
-    if fast_path and cls.sets == [MAIN_BRANCH] and isinstance(cls.values, ConditionValues):
-        result = _solve_fast(params, cls)
+    values = cls.values if isinstance(cls.values, ConditionValues) else None
+    result = _solve_fast(params, cls) if fast_path and values is not None and cls.sets == [MAIN_BRANCH] else None
     if result is None:
         result = _solve_exact(params, cls)
-    values = cls.values if isinstance(cls.values, ConditionValues) else None
     result.realizable = realizability(params, values, has_physical_solution=result.has_physical_solution)
 
     def count(ts):

@@ -255,6 +255,15 @@ class IntegerEvaluator:
         exec(compile(self.source, f"<compiled {len(self.names)} table conditions>", "exec"), ns)  # noqa: S102
         self._evaluate = ns["_evaluate"]
         self.index = {n: i for i, n in enumerate(self.names)}
+        self._getters: dict = {}
+
+    def getter(self, names: tuple):
+        """A cached ``operator.itemgetter`` picking the values of ``names`` (two or more) from ``evaluate``'s tuple."""
+        got = self._getters.get(names)
+        if got is None:
+            from operator import itemgetter
+            got = self._getters[names] = itemgetter(*(self.index[n] for n in names))
+        return got
 
     def evaluate(self, params):
         """(den, integer values) at a point (p, q, r, a, b) of fmpq."""
