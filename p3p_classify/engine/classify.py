@@ -67,7 +67,8 @@ class ConditionValues(Mapping):
 
     def pick(self, names: tuple) -> tuple:
         """:meth:`integer` of each of ``names`` (a tuple of two or more), at once."""
-        return self._ev.getter(names)(self.ints)
+        got = self._ev.getters.get(names)
+        return (got or self._ev.getter(names))(self.ints)
 
     def degree(self, name: str) -> int:
         """The power ``deg`` of ``den`` in :meth:`integer` for this name."""

@@ -30,11 +30,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
-from flint import acb, arb, ctx
+from flint import acb, arb, arb_poly, ctx
 
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
 from p3p_classify.engine.physical import ball_physical
-from p3p_classify.engine.points import CertifiedPoint, horner
+from p3p_classify.engine.points import CertifiedPoint
 from p3p_classify.exact.algebraic import CertifiedRoot, certified_real_roots
 from p3p_classify.table.decomposition import CONDITIONS, FREE, POLYNOMIALS, TriangularSet
 from p3p_classify.table.polynomials import coefficient_function
@@ -61,6 +61,7 @@ class MainBranch:
     y_equation: str         # the table polynomial h (linear in y) that gives y
     pad: tuple              # powers of den that bring the classifier's quartic integers to one degree
     top_pad: int = field(repr=False, default=0)          # max(pad)
+    pick_quartic: object = field(repr=False, default=None)  # the quartic's integers from the classifier's tuple
     y_coefficients: object = field(repr=False, default=None)  # compiled coefficients of h0, then h1
     y_split: int = 0                                     # how many of them belong to h0
 
@@ -117,7 +118,7 @@ def _read(row: TriangularSet) -> MainBranch | None:
     deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
     pad = tuple(max(deg) - d for d in deg)
-    return MainBranch(row, quartic, y_init, best, pad, max(pad), y_coefficients, widths[0])
+    return MainBranch(row, quartic, y_init, best, pad, max(pad), ev.getter(quartic), y_coefficients, widths[0])
 
 
 def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
@@ -138,7 +139,7 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
     powers = [1, den]
     while len(powers) <= mb.top_pad:
         powers.append(powers[-1] * den)
-    coeffs = [c * powers[k] if k else c for c, k in zip(values.pick(mb.quartic), mb.pad)]
+    coeffs = [c * powers[k] if k else c for c, k in zip(mb.pick_quartic(values.ints), mb.pad)]
     g = gcd(*coeffs)
     coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
     if coeffs[0] == 0:
@@ -154,12 +155,12 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
         roots, quartic = certified_real_roots(coeffs, FAST_PREC, with_poly=True)
         if roots is None:
             return None
-        b0, b1 = [arb(c) for c in h0], [arb(c) for c in h1]
+        b0, b1 = arb_poly(list(h0)), arb_poly(list(h1))       # ball polynomials at FAST_PREC
         for enclosure, interval in roots:
-            d = horner(b1, enclosure)
+            d = b1(enclosure)
             if d.contains(0):
                 return None         # h1(x0) != 0 not certified: let the exact route decide
-            y = -horner(b0, enclosure) / d
+            y = -b0(enclosure) / d
             physical = ball_physical(enclosure, y, rb)
             if physical is None:
                 return None         # a sign is undecided at this precision

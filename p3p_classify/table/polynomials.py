@@ -255,14 +255,14 @@ class IntegerEvaluator:
         exec(compile(self.source, f"<compiled {len(self.names)} table conditions>", "exec"), ns)  # noqa: S102
         self._evaluate = ns["_evaluate"]
         self.index = {n: i for i, n in enumerate(self.names)}
-        self._getters: dict = {}
+        self.getters: dict = {}      # names -> itemgetter (see getter)
 
     def getter(self, names: tuple):
         """A cached ``operator.itemgetter`` picking the values of ``names`` (two or more) from ``evaluate``'s tuple."""
-        got = self._getters.get(names)
+        got = self.getters.get(names)
         if got is None:
             from operator import itemgetter
-            got = self._getters[names] = itemgetter(*(self.index[n] for n in names))
+            got = self.getters[names] = itemgetter(*(self.index[n] for n in names))
         return got
 
     def evaluate(self, params):
