@@ -62,6 +62,7 @@ class MainBranch:
     pad: tuple              # powers of den that bring the classifier's quartic integers to one degree
     top_pad: int = field(repr=False, default=0)          # max(pad)
     pick_quartic: object = field(repr=False, default=None)  # the quartic's integers from the classifier's tuple
+    init_index: int | None = field(repr=False, default=None)  # position of y_init in the classifier's tuple
     y_coefficients: object = field(repr=False, default=None)  # compiled coefficients of h0, then h1
     y_split: int = 0                                     # how many of them belong to h0
 
@@ -118,7 +119,8 @@ def _read(row: TriangularSet) -> MainBranch | None:
     deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
     pad = tuple(max(deg) - d for d in deg)
-    return MainBranch(row, quartic, y_init, best, pad, max(pad), ev.getter(quartic), y_coefficients, widths[0])
+    return MainBranch(row, quartic, y_init, best, pad, max(pad), ev.getter(quartic),
+                      None if y_init is None else ev.index[y_init], y_coefficients, widths[0])
 
 
 def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
@@ -132,7 +134,7 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
     are left to the caller.
     """
     mb = main_branch()
-    if mb is None or (mb.y_init is not None and values.integer(mb.y_init) == 0):
+    if mb is None or (mb.init_index is not None and values.ints[mb.init_index] == 0):
         return None
     # f's coefficients from the classifier: den^deg(c) * c, brought to one power of den
     den = values.den
