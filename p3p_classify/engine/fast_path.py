@@ -59,8 +59,7 @@ class MainBranch:
     quartic: tuple          # condition names of f's coefficients, x^4 first
     y_init: str | None      # condition name of g's y-coefficient g1 (None: g1 depends on x, h = g)
     y_equation: str         # the table polynomial h (linear in y) that gives y
-    pad: tuple              # powers of den that bring the classifier's quartic integers to one degree
-    top_pad: int = field(repr=False, default=0)          # max(pad)
+    padded: tuple           # (i, k): coefficient i needs den^k to bring the quartic's integers to one degree
     pick_quartic: object = field(repr=False, default=None)  # the quartic's integers from the classifier's tuple
     init_index: int | None = field(repr=False, default=None)  # position of y_init in the classifier's tuple
     y_coefficients: object = field(repr=False, default=None)  # compiled coefficients of h0, then h1
@@ -118,8 +117,8 @@ def _read(row: TriangularSet) -> MainBranch | None:
     ev = condition_evaluator()
     deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
-    pad = tuple(max(deg) - d for d in deg)
-    return MainBranch(row, quartic, y_init, best, pad, max(pad), ev.getter(quartic),
+    padded = tuple((i, max(deg) - d) for i, d in enumerate(deg) if d < max(deg))
+    return MainBranch(row, quartic, y_init, best, padded, ev.getter(quartic),
                       None if y_init is None else ev.index[y_init], y_coefficients, widths[0])
 
 
@@ -138,10 +137,9 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
         return None
     # f's coefficients from the classifier: den^deg(c) * c, brought to one power of den
     den = values.den
-    powers = [1, den]
-    while len(powers) <= mb.top_pad:
-        powers.append(powers[-1] * den)
-    coeffs = [c * powers[k] if k else c for c, k in zip(mb.pick_quartic(values.ints), mb.pad)]
+    coeffs = list(mb.pick_quartic(values.ints))
+    for i, k in mb.padded:
+        coeffs[i] *= den if k == 1 else den ** k
     g = gcd(*coeffs)
     coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
     if coeffs[0] == 0:

@@ -11,7 +11,8 @@ from __future__ import annotations
 from flint import acb, fmpq_poly
 
 from p3p_classify.errors import PrecisionError
-from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
+from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, eval_q, image, precision,
+                                          primitive, rational_digits)
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
 __all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
@@ -199,7 +200,6 @@ class Point:
 
 def _lin_digits(point: Point, n: int) -> str:
     """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
-    from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
     if point.x.rational is not None:
         return rational_digits(point.y_of_x(point.x.rational), n)
     if point.y_of_x.degree() <= 0:          # y rational although x is not
@@ -266,7 +266,6 @@ class CertifiedPoint(Point):
         if self._y is None:
             rat = self.y_rational()
             if rat is not None:
-                from p3p_classify.exact.algebraic import primitive
                 self._y = AlgebraicNumber(primitive(fmpq_poly([-rat, 1])), acb(rat), BASE_PREC)
             else:
                 self._y = image(self.y_of_x, self.x)
@@ -318,7 +317,6 @@ class CertifiedPoint(Point):
 
     def digits(self, n: int = 30) -> tuple[str, str]:
         """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
-        from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
         x = self.x
         xr = x.rational
         need = n * 3.33 + 8

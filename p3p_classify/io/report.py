@@ -54,7 +54,7 @@ def result_to_dict(res, digits: int = 30, exact: bool = False) -> dict:
         "curves": [c.to_dict() for c in res.curves],
         "solutions": sols,
         "vanishing": list(res.vanishing),
-        "realizable": dict(res.realizable),
+        "realizable": res.realizable,
         "table1": res.table1,
         "warnings": list(res.warnings),
     }
