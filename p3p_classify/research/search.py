@@ -25,7 +25,7 @@ from pathlib import Path
 
 from flint import fmpq
 
-from p3p_classify.engine.physical import realizability
+from p3p_classify.engine.physical import scene_conditions
 from p3p_classify.engine.solve import solve, solve_point
 from p3p_classify.errata.seed import SEED_TABLE1
 from p3p_classify.research.strata import PARAMETRISATIONS, SAMPLERS
@@ -179,7 +179,7 @@ def _run_family(job):
         for _ in range(20):                       # bias: retry a few times for a realizable scene
             free = _draw_free(family, rng)
             params = _build(family, free)
-            if params is not None and realizability(params)["realizable"]:
+            if params is not None and not scene_conditions(params)["failed"]:
                 break
         if params is None:
             continue
@@ -202,7 +202,7 @@ def _run_family(job):
             params = _build(family, cand)
             if params is None:
                 continue
-            if flag and not realizability(params)["realizable"]:
+            if flag and scene_conditions(params)["failed"]:
                 continue
             out = rec.add(params, f"family {family!r}, seed {seed}, climb {ts}{' realizable' if flag else ''} step {j}")
             if out is None:
