@@ -51,14 +51,14 @@ def _unreachable_reason(stratum: str):
 
 
 def _record(stratum: str, sampler, kind: str | None) -> dict:
-    from p3p_classify.engine.physical import realizability
+    from p3p_classify.engine.solve import solve_point
     from p3p_classify.geometry.generator import generate
     rng = random.Random(20261215)
     first, realizable, failed = None, None, set()
     for _ in range(ATTEMPTS if sampler is not None else 0):
         params = sampler(rng)
         first = first or params
-        rep = realizability(params)
+        rep = solve_point(params).realizable      # a real scene: scene conditions and a physical solution
         if rep["realizable"]:
             realizable = params
             break
@@ -92,7 +92,7 @@ def _set_records() -> list[dict]:
     """One record per combination of applying triangular sets (a stratum of the table, or an intersection
     of strata where several sets apply at once) that the samplers reach, plus every set they miss."""
     from p3p_classify.engine.classify import classify_point
-    from p3p_classify.engine.physical import realizability
+    from p3p_classify.engine.solve import solve_point
     from p3p_classify.geometry.generator import KINDS, UNREACHABLE, generate
     from p3p_classify.research.strata import SAMPLERS
     from p3p_classify.table.decomposition import TABLE
@@ -104,7 +104,7 @@ def _set_records() -> list[dict]:
             params = sampler(rng)
             cls = classify_point(params)
             key = tuple(cls.sets)
-            rep = realizability(params, cls.values)
+            rep = solve_point(params).realizable
             if key not in found or (rep["realizable"] and not found[key][1]):
                 found[key] = (params, rep["realizable"])
             if not rep["realizable"]:
