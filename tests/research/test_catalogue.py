@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from p3p_classify.engine.physical import realizability
+from p3p_classify import solve
 from p3p_classify.research import catalogue
 from p3p_classify.research.structure import point_structure
 from p3p_classify.table.decomposition import PARAMETERS
@@ -23,8 +23,8 @@ def test_every_record_resolves_and_is_consistent():
         params = tuple(r["params"][k] for k in PARAMETERS)
         s = point_structure(params)
         assert s["components"] == r["components"] and s["n_physical"] == r["n_physical"], r["stratum"]
-        assert realizability(tuple(__import__("flint").fmpq(*map(int, (v.split("/") + ["1"])[:2]))
-                                   for v in params))["realizable"] == r["reached"] or not r["reached"]
+        # a reached stratum's instance is one a real scene has: scene conditions and a physical solution
+        assert solve(*params).realizable["realizable"] == r["reached"] or not r["reached"]
         if r["rational_scene"] is None:
             assert r["rational_scene_reason"]
         if not r["reached"]:
