@@ -87,25 +87,19 @@ def _count(n: int, word: str) -> str:
 
 
 def _curve_lines(curves) -> list[str]:
-    out = []
-    for c in curves:
-        if isinstance(c, dict):          # {"equation": ..., "physical": bool}
-            where = "meets the physical region" if c.get("physical") else "no physical point"
-            out.append(f"{c['equation']} = 0, a curve of solutions: {where}")
-        else:                            # the equation alone (before physical curves were reported)
-            out.append(f"{c} = 0, a curve of solutions")
-    return out
+    """Each curve of solutions ({"equation", "physical"}) in words."""
+    return [f"{c['equation']} = 0, a curve of solutions: "
+            + ("meets the physical region" if c["physical"] else "no physical point") for c in curves]
 
 
 def _realizable_line(rep: dict) -> str:
-    """``realizable`` in words; reads the record with or without ``has_physical_solution``."""
-    if rep.get("realizable"):
+    """``realizable`` in words: the failed scene conditions, or that no solution is physical."""
+    if rep["realizable"]:
         return "yes, some real scene has these parameters"
-    failed = [k for k in rep.get("failed", []) if k != "seed_I0_nonzero"]     # not a scene condition
     text = "no real scene has these parameters"
-    if failed:
-        text += "; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in failed)
-    if rep.get("has_physical_solution") is False:
+    if rep["failed"]:
+        text += "; it fails: " + "; ".join(REALIZABILITY.get(k, k) for k in rep["failed"])
+    if not rep["has_physical_solution"]:
         text += "; no physical solution"
     return text
 

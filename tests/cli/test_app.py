@@ -189,24 +189,20 @@ def test_stdin_dash_is_read():
     assert out.returncode == 0 and json.loads(out.stdout)["solutions"][0]["x"] == "4"
 
 
-def test_text_mode_reads_both_record_shapes():
-    """The engine's record changes shape ("curves" become objects, "realizable" a short dict without
-    the seed's I0): the text report reads the old and the new one."""
+def test_text_mode_reads_curves_and_realizability():
+    """Curves are {"equation", "physical"}; realizable says what fails, or that nothing is physical."""
     from p3p_classify import solve
     from p3p_classify.cli.app import solve_text
     from p3p_classify.io.report import result_to_dict
     d = result_to_dict(solve(-1, -1, -1, 1, 1))
     shown = ["-1", "-1", "-1", "1", "1"]
-    new = {**d, "curves": [{"equation": "x + y + 1", "physical": False}],
-           "realizable": {"realizable": True, "angle_conditions": True, "has_physical_solution": True, "failed": []}}
-    text = solve_text(new, shown)
+    assert d["curves"] == [{"equation": "x + y + 1", "physical": False}]
+    text = solve_text(d, shown)
     assert "x + y + 1 = 0, a curve of solutions: no physical point" in text
     assert "realizable      yes, some real scene has these parameters\n" in text
-    old = {**d, "curves": ["x + y + 1"], "realizable": {**d["realizable"], "failed": ["seed_I0_nonzero"]}}
-    text = solve_text(old, shown)
-    assert "x + y + 1 = 0, a curve of solutions" in text and "seed" not in text.split("realizable")[1].split("\n")[0]
-    bad = {**new, "realizable": {"realizable": False, "failed": ["triangle_inequalities", "some_new_condition"]}}
-    assert "it fails: the sides sqrt(a), sqrt(b), 1 form a triangle; some_new_condition" in solve_text(bad, shown)
-    none = {**new, "realizable": {"realizable": False, "angle_conditions": True, "has_physical_solution": False,
-                                  "failed": []}}
+    bad = {**d, "realizable": {"realizable": False, "angle_conditions": True, "has_physical_solution": True,
+                               "failed": ["triangle_inequalities", "some_new_condition"]}}
+    assert "it fails: the sides sqrt(a), sqrt(b), 1 form a triangle; some_new_condition\n" in solve_text(bad, shown)
+    none = {**d, "realizable": {"realizable": False, "angle_conditions": True, "has_physical_solution": False,
+                                "failed": []}}
     assert "realizable      no real scene has these parameters; no physical solution\n" in solve_text(none, shown)

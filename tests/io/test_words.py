@@ -50,3 +50,8 @@ def test_glossary_paths_exist():
     text = GLOSSARY.read_text(encoding="utf-8")
     for path in re.findall(r"`((?:p3p_classify|docs|tests)/[^`]+)`", text):
         assert (ROOT / path).exists(), path
+
+
+def test_every_scene_condition_has_words():
+    from p3p_classify.engine.physical import SCENE_CONDITIONS
+    assert set(words.REALIZABILITY) == set(SCENE_CONDITIONS)
