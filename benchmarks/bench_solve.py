@@ -36,7 +36,7 @@ sys.path.insert(0, ROOT)
 
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly  # noqa: E402
 
-from p3p_classify.exact.algebraic import precision  # noqa: E402
+from p3p_classify.exact.precision import precision  # noqa: E402
 from p3p_classify.exact.bivariate import in_y  # noqa: E402
 from p3p_classify.io.report import result_to_dict  # noqa: E402
 from p3p_classify.engine.solve import solve_point  # noqa: E402

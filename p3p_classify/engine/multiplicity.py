@@ -11,7 +11,8 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx
 
-from p3p_classify.exact.algebraic import BASE_PREC, eval_q, precision
+from p3p_classify.exact.algebraic import eval_q
+from p3p_classify.exact.precision import BASE_PREC, precision
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import es_polynomials
 

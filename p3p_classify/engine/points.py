@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from flint import acb, fmpq_poly
 
-from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, eval_q, image, precision
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image
+from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, precision, working_precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
 __all__ = ["Point", "CertifiedPoint"]
@@ -144,18 +145,18 @@ class Point:
 
 def _lin_digits(point: Point, n: int) -> str:
     """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
-    from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
+    from p3p_classify.exact.decimal import ball_to_decimal, rational_digits
     if point.x.rational is not None:
         return rational_digits(point.y_of_x(point.x.rational), n)
     if point.y_of_x.degree() <= 0:          # y rational although x is not
         return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
-    prec = int(n * 3.33) + 40
+    prec = working_precision(n)
     while True:
         _, yb = point.balls(prec)
         yr = yb.real
         if yr.is_exact() and yr == 0:
             return point.y.digits(n)
-        if yr.rel_accuracy_bits() > n * 3.33 + 8:
+        if yr.rel_accuracy_bits() >= accuracy_bits(n):
             return ball_to_decimal(yr, n)
         prec *= 2
         if prec > 1 << 14:   # y = 0 exactly with x irrational: defer to the exact number
@@ -165,7 +166,7 @@ def _lin_digits(point: Point, n: int) -> str:
 class CertifiedPoint(Point):
     """A real solution of the main branch TS1 found by the certified fast path.
 
-    x is a :class:`~p3p_classify.exact.algebraic.CertifiedRoot` of the main quartic; on TS1,
+    x is a :class:`~p3p_classify.exact.quartic.CertifiedRoot` of the main quartic; on TS1,
     y = -Q(x) / (b (r x - p)) exactly (``L = b p1 + (1 - a) p2`` is in the ideal of ES, and
     b (r x - p) vanishes at no root of R because r^4 R(p/r) = K^2 != 0).  Balls of y come
     from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x) mod phi) are
@@ -259,23 +260,10 @@ class CertifiedPoint(Point):
         return self is other or super().same_as(other)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
-        from p3p_classify.exact.algebraic import ball_to_decimal, rational_digits
-        x = self.x
-        xr = x.rational
-        need = n * 3.33 + 8
-        if xr is not None:
-            xs = rational_digits(xr, n)
-        else:
-            xb = x._ball.real
-            xs = ball_to_decimal(xb, n) if xb.rel_accuracy_bits() > need else x.digits(n)
+        from p3p_classify.exact.decimal import digits_of_balls, rational_digits
+        xs = self.x.digits(n)
         yr = self.y_rational()
         if yr is not None:
             return xs, rational_digits(yr, n)
-        prec, yb = self._yball
-        while True:
-            if yb.real.rel_accuracy_bits() > need:
-                return xs, ball_to_decimal(yb.real, n)
-            prec *= 2
-            if prec > 1 << 16:
-                raise ArithmeticError("could not reach the requested accuracy")
-            _, yb = self.balls(prec)
+        return xs, digits_of_balls(lambda prec: self.balls(prec)[1].real, n, start=self._yball[0],
+                                   what=f"{n} digits of a solution")

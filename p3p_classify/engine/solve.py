@@ -14,8 +14,9 @@ from math import gcd
 
 from flint import acb, arb, ctx, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.exact.algebraic import (CertifiedRoot, _Quartic, _real_roots, compare_real, eval_q, factor_over_q,
-                                          precision, roots_of, select_root)
+from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
+from p3p_classify.exact.precision import accuracy_bits, precision, working_precision
+from p3p_classify.exact.quartic import BallPolynomial, CertifiedRoot, real_roots_of
 from p3p_classify.engine.classify import QUARTIC, Classification, ConditionValues, classify_point
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TABLE, TriangularSet
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
@@ -111,15 +112,15 @@ class SolveResult:
         Z/c' = 1/sqrt(v), X = x Z, Y = y Z.  Needs a real solution with v = x^2 + y^2 - r x y > 0
         (decided exactly; ValueError otherwise).  X or Y is exactly 0 where x or y is.
         """
-        from p3p_classify.exact.algebraic import ball_to_decimal
+        from p3p_classify.exact.decimal import ball_to_decimal
         if not pt.is_real:
             raise ValueError("distances of a non-real solution")
         r = self.params[2]
         if pt.sign([fmpq_poly([0, 0, 1]), fmpq_poly([0, -r]), fmpq_poly([1])]) <= 0:
             raise ValueError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
-        need = digits * 3.33 + 8
+        need = accuracy_bits(digits)
         zero = [pt.x.sign() == 0, pt.sign([fmpq_poly([0]), fmpq_poly([1])]) == 0, False]
-        prec = int(need) + 40
+        prec = working_precision(digits)
         while True:
             xb, yb = pt.balls(prec)
             with precision(prec + 16):
@@ -284,7 +285,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
 # p2 has the constant y^2-coefficient -b != 0, so the order of a root x0 of R = Res_y(p1, p2)
 # is the sum of the intersection multiplicities over the solutions with x = x0, and here each
 # such fibre holds exactly one solution.  The real roots are certified by
-# :func:`~p3p_classify.exact.algebraic.certified_real_roots`; physical signs by balls that exclude 0.
+# :func:`~p3p_classify.exact.quartic.certified_real_roots`; physical signs by balls that exclude 0.
 # Anything undecided (a multiple root, a ball that meets 0, ...) returns None and the exact
 # route answers instead.
 
@@ -301,8 +302,8 @@ def _main_branch_fast(params: tuple, cls: Classification):
     old = ctx.prec
     ctx.prec = FAST_PREC
     try:
-        F = _Quartic(coeffs, FAST_PREC)
-        roots = _real_roots(coeffs, F)
+        F = BallPolynomial(coeffs, FAST_PREC)
+        roots = real_roots_of(coeffs, F)
         if roots is None:
             return None
         p, q, r, a, b = params

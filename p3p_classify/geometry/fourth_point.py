@@ -20,7 +20,8 @@ from __future__ import annotations
 from flint import arb, fmpq
 
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import ball_to_decimal, precision
+from p3p_classify.exact.decimal import ball_to_decimal
+from p3p_classify.exact.precision import precision
 from p3p_classify.geometry.scenes import Scene
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import XY

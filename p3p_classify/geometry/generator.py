@@ -46,7 +46,7 @@ import random as _random
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import ball_to_decimal
+from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.geometry.scenes import (GeometryError, danger_cylinder_distance, near_unit, rational_sqrt, scene,
                                          unit_from_stereo)

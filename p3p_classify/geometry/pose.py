@@ -26,8 +26,9 @@ from functools import cmp_to_key
 from flint import acb, arb, fmpq, fmpq_poly
 
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, compare_real, factor_over_q, precision,
-                        primitive, rational_digits, select_root)
+from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real, factor_over_q, primitive, select_root
+from p3p_classify.exact.decimal import ball_to_decimal, rational_digits
+from p3p_classify.exact.precision import BASE_PREC, precision, working_precision
 from p3p_classify.geometry.fourth_point import select
 from p3p_classify.geometry.scenes import Scene, rational_sqrt
 from p3p_classify.engine.solve import SolveResult, solve_point
@@ -202,7 +203,7 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
     out = []
     for pt in result.solutions:
         points = _exact_points(s, pt)
-        prec = int(digits * 3.33) + 64
+        prec = working_precision(digits, margin=64)
         while True:
             pose = _pose_at(s, pt, prec, points)
             values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)

@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from flint import arb, fmpq
 
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import precision
+from p3p_classify.exact.precision import precision
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact.rationals import to_rational

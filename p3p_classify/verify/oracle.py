@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
+from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import factor_over_q, image, roots_of
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import es_polynomials
@@ -21,8 +22,8 @@ __all__ = ["oracle_solutions", "check_against_oracle", "OracleMismatch"]
 _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 
-class OracleMismatch(AssertionError):
-    """The table-driven engine and the independent route disagree."""
+class OracleMismatch(InternalError):
+    """The table-driven engine and the independent route disagree (a failed self-check)."""
 
 
 def oracle_solutions(P1, P2):
@@ -68,7 +69,7 @@ def oracle_solutions(P1, P2):
                 out.append((image(xq, u0), image(yq, u0), mult))
         if ok:
             return out
-    raise ArithmeticError("no separating shear found")
+    raise InternalError(f"none of the shears tried separates the solutions of {P1} = {P2} = 0")
 
 
 def _isolated_next_to_curve(P1, P2):

@@ -77,7 +77,8 @@ def _random_quartics(n, seed):
 
 
 def test_real_root_count_and_certified_roots_match_exact_isolation():
-    from p3p_classify.exact.algebraic import CertifiedRoot, certified_real_roots, real_root_count, roots_of
+    from p3p_classify.exact.algebraic import roots_of
+    from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots, real_root_count
     certified = 0
     for f in _random_quartics(800, seed=4):
         coeffs = tuple(int(c) for c in reversed(f.coeffs()))
@@ -219,7 +220,7 @@ def test_huge_and_tiny_parameters_finish(params):
 def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
     import random
     from flint import ctx, fmpz_poly
-    from p3p_classify.exact.algebraic import _isolate_spread
+    from p3p_classify.exact.isolation import _isolate_spread
     rng = random.Random(1)
     for _ in range(150):
         c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))

@@ -280,7 +280,8 @@ def test_residuals_refine_the_poses():
     # D's bearing within 1e-45 of the bisector of two poses' predictions: the residuals differ by
     # ~1e-45, far below the 10-digit pose balls; the poses must be recomputed to separate them
     from flint import arb
-    from p3p_classify.exact.algebraic import arb_interval, precision
+    from p3p_classify.exact.algebraic import arb_interval
+    from p3p_classify.exact.precision import precision
     from p3p_classify.geometry.pose import _pose_at
     rec = generate("generic", random.Random(0))
     s = scene(rec["world"], rec["bearings"])

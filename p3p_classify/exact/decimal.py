@@ -1,0 +1,152 @@
+"""Every number -> text conversion of p3p_classify: balls and exact rationals as decimal strings.
+
+Digits are produced with integer arithmetic on flint's ``fmpz`` (a product by a power of ten,
+a shift or one exact division, one correctly rounded step, one radix conversion), so 10^5
+digits take milliseconds; no ``Decimal`` of a huge midpoint is ever built.  The text is the
+one Python's ``decimal`` module prints for the same correctly rounded value (round half to
+even): plain notation unless the decimal exponent reaches 25 in size, then ``1.234E+30``.
+
+>>> from flint import arb, fmpq
+>>> ball_to_decimal(arb(37) / 4, 6), rational_digits(fmpq(1, 4), 30), rational_digits(fmpq(2, 3), 5)
+('9.25000', '0.25', '0.66667')
+>>> rational_digits(fmpq(10) ** 40, 3), rational_digits(fmpq(-1, 7) / 10 ** 30, 4)
+('1.00E+40', '-1.429E-31')
+"""
+from __future__ import annotations
+
+from math import floor, log10
+
+from flint import arb, fmpq, fmpz
+
+from p3p_classify.exact.precision import accuracy_bits, next_precision, working_precision
+
+__all__ = ["ball_to_decimal", "rational_digits", "round_to_digits", "format_decimal", "digits_of_balls"]
+
+_LOG10_2 = log10(2)
+
+
+def _log10(n: fmpz) -> float:
+    """log10 of a positive integer (float; accurate to about 1e-12 relative, any size)."""
+    k = n.bit_length()
+    if k <= 60:
+        return log10(int(n))
+    return log10(int(n >> (k - 60))) + (k - 60) * _LOG10_2
+
+
+def _divide_rounded(num: fmpz, den: fmpz, shift: int):
+    """(round_half_even(num / (den * 2^shift)), exact?) for num >= 0, den > 0, shift >= 0."""
+    if shift:
+        q = num >> shift if den == 1 else num // (den << shift)
+        r = num - ((q << shift) if den == 1 else q * (den << shift))
+        d = den << shift
+    else:
+        q, r = divmod(num, den)
+        d = den
+    twice = 2 * r
+    if twice > d or (twice == d and q % 2 == 1):
+        q += 1
+    return q, r == 0
+
+
+def round_to_digits(num, den, digits: int, two_exp: int = 0):
+    """The value v = num / den * 2^two_exp (num, den > 0 integers) rounded half-even to ``digits``
+    significant digits: (N, E, exact) with 10^(digits-1) <= N < 10^digits, N * 10^E the rounded
+    value, and exact telling whether it equals v.
+
+    >>> round_to_digits(2, 3, 4)
+    (6667, -4, False)
+    """
+    num, den = fmpz(num), fmpz(den)
+    if two_exp > 0:
+        num, shift = num << two_exp, 0
+    else:
+        shift = -two_exp
+    # first guess of the exponent (off by one at most); the loop corrects it
+    E = floor(_log10(num) - _log10(den) - shift * _LOG10_2) - digits + 1
+    low, high = fmpz(10) ** (digits - 1), fmpz(10) ** digits
+
+    def at(E):
+        if E <= 0:
+            return _divide_rounded(num * fmpz(10) ** (-E), den, shift)
+        return _divide_rounded(num, den * fmpz(10) ** E, shift)
+    while True:
+        N, exact = at(E)
+        if N >= high:
+            E += 1
+        elif N < low:
+            E -= 1
+        else:
+            break
+    if N == low:              # 10^(digits-1) may be v rounded up one exponent too coarse (0.00999.. -> 0.0100)
+        finer, finer_exact = at(E - 1)
+        if finer < high:
+            return finer, E - 1, finer_exact
+    return N, E, exact
+
+
+def format_decimal(negative: bool, coefficient: str, exponent: int) -> str:
+    """The text of the decimal ``(-1)^negative * coefficient * 10^exponent`` as Python's ``decimal``
+    prints it: ``format(d, "f")`` when the adjusted exponent is below 25 in size, else ``str(d)``.
+
+    >>> format_decimal(True, "125", -2), format_decimal(False, "125", 30), format_decimal(False, "5", -40)
+    ('-1.25', '1.25E+32', '5E-40')
+    """
+    sign = "-" if negative else ""
+    adjusted = exponent + len(coefficient) - 1
+    if abs(adjusted) >= 25 and not (exponent <= 0 and adjusted >= -6):
+        rest = "." + coefficient[1:] if len(coefficient) > 1 else ""
+        return f"{sign}{coefficient[0]}{rest}E{'+' if adjusted >= 0 else '-'}{abs(adjusted)}"
+    if exponent >= 0:
+        return sign + coefficient + "0" * exponent
+    point = len(coefficient) + exponent
+    if point > 0:
+        return f"{sign}{coefficient[:point]}.{coefficient[point:]}"
+    return f"{sign}0.{'0' * -point}{coefficient}"
+
+
+def ball_to_decimal(x: arb, digits: int) -> str:
+    """Decimal string of the midpoint of a (tight) real ball, ``digits`` significant digits.
+
+    The midpoint m * 2^e is exact and is rounded correctly (half-even).  The string always
+    shows ``digits`` significant digits: a midpoint that happens to be a short binary fraction
+    (9.25) is padded (9.25000...), so that it does not read as an exact value (exact rationals
+    are printed by :func:`rational_digits`).
+    """
+    m, e = x.mid().man_exp()
+    if m == 0:
+        return "0"
+    N, E, _ = round_to_digits(abs(m), 1, digits, int(e))
+    return format_decimal(m < 0, str(N), E)
+
+
+def rational_digits(q, digits: int) -> str:
+    """An exact rational rounded (half-even) to ``digits`` significant digits, formatted as
+    :func:`ball_to_decimal` formats; an exactly representable value is shown without padding
+    (1/4 -> 0.25), as ``decimal`` shows an exact quotient of two integers."""
+    q = fmpq(q)
+    if q == 0:
+        return "0"
+    N, E, exact = round_to_digits(abs(q.p), q.q, digits)
+    text = str(N)
+    if exact and E < 0:               # an exact quotient keeps the exponent closest to 0
+        strip = min(len(text) - len(text.rstrip("0")), -E)
+        text, E = text[:len(text) - strip], E + strip
+    return format_decimal(q < 0, text, E)
+
+
+def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = "a decimal expansion") -> str:
+    """``digits`` correct digits of a real number given by balls ``ball_at(prec)`` that shrink to it.
+
+    The precision starts at ``start`` (default :func:`~p3p_classify.exact.precision.working_precision`)
+    and grows by the shortfall (:func:`~p3p_classify.exact.precision.next_precision`) until the ball
+    has :func:`~p3p_classify.exact.precision.accuracy_bits` of relative accuracy.  The number must
+    not be 0 (a ball of 0 never gains relative accuracy); decide that exactly first.
+    """
+    need = accuracy_bits(digits)
+    prec = max(start or 0, working_precision(digits))
+    while True:
+        x = ball_at(prec)
+        have = x.rel_accuracy_bits() if x.is_finite() else None
+        if have is not None and have >= need:
+            return ball_to_decimal(x, digits)
+        prec = next_precision(prec, what, have, need)

@@ -1,0 +1,343 @@
+"""The certified quartic: exact real-root count, Ferrari seeds, interval Newton, :class:`CertifiedRoot`.
+
+Floats only propose: Ferrari's formulas (repaired by Aberth's iteration when needed) give
+approximate roots, which are refined by Newton's method in ball arithmetic and then
+*certified* by the interval Newton test (:func:`~p3p_classify.exact.isolation.newton_certify`).
+The number of real roots is decided exactly: sign(disc) = (-1)^(number of conjugate pairs)
+for a squarefree real quartic, and for disc > 0 the classical P, D test (Rees 1922) tells four
+real roots from none.  Whenever anything cannot be certified, :func:`certified_real_roots`
+returns None and the caller uses the exact route (factorisation over Q + isolation).
+
+>>> roots = certified_real_roots((1, 0, -5, 0, 4))          # x^4 - 5 x^2 + 4 = (x^2 - 1)(x^2 - 4)
+>>> [CertifiedRoot((1, 0, -5, 0, 4), e, i, 144).rational for e, i in roots]
+[-2, -1, 1, 2]
+>>> r = CertifiedRoot((1, 0, -2, 0, -1), *certified_real_roots((1, 0, -2, 0, -1))[1], 144)
+>>> r.rational is None, r.digits(20)                        # sqrt(1 + sqrt(2))
+(True, '1.5537739740300373073')
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+from flint import acb, arb, fmpq, fmpz_poly
+
+from p3p_classify.errors import InternalError
+from p3p_classify.exact.algebraic import AlgebraicNumber, arb_interval, factor_over_q
+from p3p_classify.exact.isolation import BallPolynomial, newton_certify, refine_real_root
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
+
+__all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_simple_real_root",
+           "certified_real_roots", "real_roots_of", "CertifiedRoot", "BallPolynomial"]
+
+
+def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
+    """Discriminant of a x^4 + b x^3 + c x^2 + d x + e (exact integers), as (4 I^3 - J^2) / 27."""
+    i = 12 * a * e - 3 * b * d + c * c
+    j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
+    return (4 * i * i * i - j * j) // 27
+
+
+def real_root_count(a: int, b: int, c: int, d: int, e: int):
+    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided."""
+    disc = quartic_discriminant(a, b, c, d, e)
+    if disc == 0:
+        return None
+    if disc < 0:
+        return 2
+    P = 8 * a * c - 3 * b * b
+    D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
+    if P > 0 or D > 0:
+        return 0
+    if P < 0 and D < 0:
+        return 4
+    return None
+
+
+def ferrari_roots(b: float, c: float, d: float, e: float) -> list[complex]:
+    """Approximate roots of the monic quartic x^4 + b x^3 + c x^2 + d x + e (floats; uncertified).
+
+    Ferrari's method in complex floats: t = x + b/4 gives the depressed quartic
+    t^4 + P t^2 + Q t + R, which splits into two quadratics through a root m != 0 of the
+    resolvent cubic m^3 + P m^2 + (P^2/4 - R) m - Q^2/8 (Cardano); m = 0 only for the
+    biquadratic t^4 + P t^2 + R.
+    """
+    s = b / 4
+    s2 = s * s
+    P = c - 6 * s2
+    Q = d - 2 * c * s + 8 * s2 * s
+    R = e - d * s + c * s2 - 3 * s2 * s2
+    B = P * P / 4 - R
+    p3 = B - P * P / 3
+    q3 = 2 * P * P * P / 27 - P * B / 3 - Q * Q / 8
+    w = complex(q3 * q3 / 4 + p3 * p3 * p3 / 27) ** 0.5
+    h = -q3 / 2
+    u = h + w if h * w.real >= 0 else h - w          # the larger of h +- w: no cancellation
+    if u == 0:
+        m = -P / 3
+    else:
+        S = u ** (1 / 3)
+        m = S - p3 / (3 * S) - P / 3
+        if abs(m) < 1e-8 * (abs(P) + abs(B) ** 0.5 + 1e-300):      # m ~ 0: take another cube root
+            m = S * _CUBE_ROOTS[1] - p3 / (3 * S * _CUBE_ROOTS[1]) - P / 3
+    if abs(m) < 1e-300:      # biquadratic: t^4 + P t^2 + R
+        r = complex(P * P - 4 * R) ** 0.5
+        t1, t2 = ((-P + r) / 2) ** 0.5, ((-P - r) / 2) ** 0.5
+        out = (t1, -t1, t2, -t2)
+    else:
+        sq = (2 * m) ** 0.5
+        half = P / 2 + m
+        corr = Q / (2 * sq)
+        d1 = (sq * sq - 4 * (half - corr)) ** 0.5   # t^2 + sq t + (P/2 + m - Q/(2 sq))
+        d2 = (sq * sq - 4 * (half + corr)) ** 0.5   # t^2 - sq t + (P/2 + m + Q/(2 sq))
+        out = ((-sq + d1) / 2, (-sq - d1) / 2, (sq + d2) / 2, (sq - d2) / 2)
+    return [t - s for t in out]
+
+
+_CUBE_ROOTS = (1, complex(-0.5, 3 ** 0.5 / 2), complex(-0.5, -(3 ** 0.5) / 2))
+
+
+def _polish(fl: tuple, z, steps: int = 2):
+    """Newton steps on the float quartic ``fl``; a float stays a float, a complex a complex."""
+    a, b, c, d, e = fl
+    for _ in range(steps):
+        g = ((4 * a * z + 3 * b) * z + 2 * c) * z + d
+        if g == 0:
+            break
+        z = z - ((((a * z + b) * z + c) * z + d) * z + e) / g
+    return z
+
+
+def _aberth(fl: tuple, zs: list, iterations: int = 60) -> list:
+    """Aberth-Ehrlich iteration on all roots at once (floats; repairs poor or colliding seeds)."""
+    a, b, c, d, e = fl
+    # break the conjugate symmetry of the seeds (it would keep a pair off the real axis) and
+    # separate coincident ones
+    zs = [complex(z) * (1 + 1e-3 * (k + 1) * (1 + 2j)) + 1e-3 * (k + 1) * 1j for k, z in enumerate(zs)]
+    for _ in range(iterations):
+        moved = 0.0
+        new = []
+        for k, z in enumerate(zs):
+            f = (((a * z + b) * z + c) * z + d) * z + e
+            g = ((4 * a * z + 3 * b) * z + 2 * c) * z + d
+            if f == 0:
+                new.append(z)
+                continue
+            s = sum(1 / (z - w) for j, w in enumerate(zs) if j != k and z != w)
+            if g == 0:
+                step = 1e-3 * (1 + abs(z))
+            else:
+                ratio = f / g
+                step = ratio / (1 - ratio * s)
+            new.append(z - step)
+            moved = max(moved, abs(step) / (1 + abs(z)))
+        zs = new
+        if moved < 1e-15:
+            break
+    return zs
+
+
+def certify_simple_real_root(coeffs: tuple, seed, prec: int):
+    """(enclosure, isolating interval) of a simple real root of sum coeffs[i] x^(n-i) near ``seed``, or None."""
+    with precision(prec):
+        return newton_certify(BallPolynomial(coeffs, prec), seed)
+
+
+def certified_real_roots(coeffs: tuple, prec: int = 160, with_poly: bool = False):
+    """The real roots of the squarefree integer quartic sum coeffs[i] x^(4-i), certified, ascending.
+
+    Returns a list of (enclosure, isolating interval) pairs -- each interval holds exactly
+    one root, the enclosures are pairwise disjoint and their number is the exact number of
+    real roots -- or None when the fast certification does not succeed (a multiple root,
+    clustered roots, overflow, ...): the caller then uses the exact route.  With
+    ``with_poly`` the ball polynomial (a :class:`~p3p_classify.exact.isolation.BallPolynomial`)
+    comes along: ``(roots, F)``.
+    """
+    with precision(prec):
+        F = BallPolynomial(coeffs, prec)
+        roots = real_roots_of(coeffs, F)
+    return (roots, F) if with_poly else roots
+
+
+def real_roots_of(coeffs: tuple, F: BallPolynomial):
+    """:func:`certified_real_roots` with the ball polynomial ``F`` given (run at ctx.prec = F.prec)."""
+    a, b, c, d, e = coeffs
+    if a == 0:
+        return None
+    want = real_root_count(a, b, c, d, e)
+    if want is None:
+        return None
+    if want == 0:
+        return []
+    try:
+        fl = (1.0, b / a, c / a, d / a, e / a)
+        approx = ferrari_roots(*fl[1:])
+    except (OverflowError, ZeroDivisionError, ValueError):
+        return None
+    out = _certify_seeds(F, fl, approx, want)
+    if out is None:          # poor seeds (widely spread or clustered roots): repair them once
+        try:
+            approx = _aberth(fl, [_polish(fl, z) for z in approx])
+        except (OverflowError, ZeroDivisionError, ValueError):
+            return None
+        out = _certify_seeds(F, fl, approx, want)
+    return out
+
+
+def _realness(z: complex) -> float:
+    return abs(z.imag) / (1 + abs(z.real))
+
+
+def _certify_seeds(F: BallPolynomial, fl, approx, want):
+    """Certified (enclosure, interval) pairs from the ``want`` most nearly real seeds, ascending, or None."""
+    if want < len(approx):
+        approx = sorted(approx, key=_realness)[:want]
+    try:
+        seeds = sorted([_polish(fl, complex(z).real, 1) for z in approx])
+    except (OverflowError, ZeroDivisionError):
+        return None
+    if any(s != s or abs(s) == float("inf") for s in seeds):
+        return None
+    out = []
+    for s in seeds:
+        got = newton_certify(F, s)
+        if got is None:
+            return None
+        if out and not out[-1][0] < got[0]:      # two seeds on the same root, or out of order
+            return None
+        out.append(got)
+    return out
+
+
+@lru_cache(maxsize=1024)
+def _factors_of(coeffs: tuple) -> tuple:
+    """Irreducible factors over Q of the integer polynomial ``coeffs`` (highest degree first)."""
+    return tuple(f for f, _ in factor_over_q(fmpz_poly(list(reversed(coeffs)))))
+
+
+class CertifiedRoot(AlgebraicNumber):
+    """A simple real root of the squarefree integer polynomial ``coeffs`` (highest degree first).
+
+    Certified by interval Newton (:func:`certified_real_roots`): ``interval`` holds this root
+    and no other root of ``coeffs``, ``enclosure`` (inside it) has about ``prec`` bits of
+    relative accuracy.  Refinement is Newton's iteration with doubling precision
+    (:func:`~p3p_classify.exact.isolation.refine_real_root`).  The minimal polynomial
+    (factorisation over Q) is computed only when asked for.  Rationality is decided exactly
+    without a precision bound: a rational root u/v in lowest terms has v | lead, so lead * x
+    is an integer n -- refuted or proposed by the current ball, then F(n / lead) = 0 tested
+    exactly; if the ball is too wide for that, the rational roots of ``coeffs`` (its linear
+    factors over Q) are compared exactly with the isolating interval.
+    """
+
+    __slots__ = ("_coeffs", "_interval", "_rational_known", "_lead")
+
+    def __init__(self, coeffs: tuple, enclosure: arb, interval: arb, prec: int, lead: arb | None = None):
+        self._coeffs = coeffs
+        self._interval = interval
+        self._ball = acb(enclosure)
+        self._prec = prec
+        self.is_real = True
+        self._poly = None
+        self._rational = None
+        self._rational_known = False
+        self._lead = lead           # coeffs[0] as a ball (exact), to save a conversion
+
+    @property
+    def coeffs(self) -> tuple:
+        """The squarefree integer polynomial this is a root of (highest degree first)."""
+        return self._coeffs
+
+    @property
+    def poly(self) -> fmpz_poly:
+        """The minimal polynomial (the factor of ``coeffs`` over Q that vanishes here)."""
+        if self._poly is None:
+            factors = _factors_of(self._coeffs)
+            if len(factors) == 1:
+                self._poly = factors[0]
+            else:
+                self._poly = self._linear_factor(factors) or self._vanishing_factor(factors)
+            if self._poly.degree() == 1 and not self._rational_known:
+                self._rational = fmpq(-self._poly[0], self._poly[1])
+                self._rational_known = True
+        return self._poly
+
+    def _linear_factor(self, factors):
+        """The linear factor whose root lies in the isolating interval (so is this root), or None."""
+        lo, hi = arb_interval(self._interval)
+        for f in factors:
+            if f.degree() == 1 and lo <= fmpq(-f[0], f[1]) <= hi:
+                return f
+        return None
+
+    def _vanishing_factor(self, factors):
+        """The non-linear factor vanishing here: distinct factors share no root, so balls separate them."""
+        candidates = [f for f in factors if f.degree() > 1]
+        prec = self._prec
+        while True:
+            x = self.ball(prec)
+            with precision(prec):
+                hits = [f for f in candidates if f(x).contains(0)]
+            if len(hits) == 1:
+                return hits[0]
+            if not hits:
+                raise InternalError(f"a certified root of {self._coeffs} is a root of none of its factors")
+            prec = next_precision(prec, "identifying the minimal polynomial of a root")
+
+    @property
+    def rational(self):
+        """The value as an fmpq if it is rational, else None (decided exactly)."""
+        if not self._rational_known:
+            self._rational = self._find_rational()
+            self._rational_known = True
+        return self._rational
+
+    def _find_rational(self):
+        coeffs, lead = self._coeffs, self._coeffs[0]
+        n = self._lead_times_x(self._ball.real, self._prec)
+        if n is None:                          # the ball is too wide: one refinement to the bits it needs
+            m, e = self._ball.real.mid().man_exp()
+            need = abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32
+            n = self._lead_times_x(self.real_ball(max(need, self._prec)), max(need, self._prec))
+        if n is False:
+            return None                        # lead * x is not an integer: x is irrational
+        if n is None:                          # still undecided: compare the rational roots of F exactly
+            f = self._linear_factor(_factors_of(coeffs))
+            return None if f is None else fmpq(-f[0], f[1])
+        ni = int(n)
+        total, lead_power = 0, 1               # lead^k * F(n / lead), exactly (homogeneous Horner)
+        for c in coeffs:
+            total = total * ni + c * lead_power
+            lead_power *= lead
+        if total != 0:
+            return None                        # the only candidate is not a root: x is irrational
+        cand = fmpq(n, lead)                   # a root of F; it is x iff it lies in x's isolating interval
+        lo, hi = arb_interval(self._interval)
+        return cand if lo <= cand <= hi else None
+
+    def _lead_times_x(self, x: arb, prec: int):
+        """The integer lead * x if the ball ``x`` proposes one, False if it excludes every integer, else None."""
+        with precision(prec + 16):
+            t = x * (self._lead if self._lead is not None else arb(self._coeffs[0]))
+            if not t.contains_integer():
+                return False
+            return t.unique_fmpz()
+
+    def ball(self, prec: int = BASE_PREC) -> acb:
+        """An enclosure with about ``prec`` bits of accuracy (refined by certified Newton steps)."""
+        if self._rational_known and self._rational is not None:
+            with precision(prec):
+                return acb(self._rational)
+        if prec > self._prec:
+            got = refine_real_root(self._coeffs, self._ball.real, self._interval, prec + 16)
+            if got is None:            # cannot happen for a simple root: try the plain certification
+                cert = certify_simple_real_root(self._coeffs, self._ball.real.mid(), prec + 16)
+                got = cert[0] if cert is not None and self._interval.contains(cert[1]) else None
+            if got is None:            # ... and then the exact isolation
+                return AlgebraicNumber(self.poly, self._ball, self._prec).ball(prec)
+            self._ball, self._prec = acb(got), prec
+        return self._ball
+
+    def isolating_interval(self, prec: int = BASE_PREC) -> tuple[fmpq, fmpq]:
+        """Rational (lo, hi) containing this real root and no other root of ``coeffs``."""
+        if self.rational is not None:
+            return self.rational, self.rational
+        return arb_interval(self.real_ball(max(prec, self._prec)))
