@@ -268,26 +268,45 @@ def refine_real_root(coeffs: tuple, enclosure: arb, isolating: arb, prec: int):
     """An enclosure with about ``prec`` bits of relative accuracy of the simple real root of
     sum coeffs[i] x^(n-i) that ``isolating`` isolates and ``enclosure`` (inside it) encloses; or None.
 
-    Newton's iteration doubles the precision at each step from the accuracy ``enclosure``
-    already has, on midpoints only; one interval Newton step at ``prec + 16`` bits then
-    certifies the result (it doubles the accuracy once more), and the certified interval must lie
-    inside ``isolating`` (so it is the same root).  The cost is about two Newton steps at the
-    final precision.
+    Newton's iteration on midpoints doubles the correct bits at each step, from the accuracy
+    ``enclosure`` already has; each step evaluates f at the new accuracy and f' (and the
+    quotient) at the old one, which is all Newton's method needs.  One interval Newton step
+    N(I) = m - f(m) / f'(I) at ``prec`` bits then certifies the result (N(I) inside I proves
+    that I holds exactly one root), and I must lie inside ``isolating`` (so it is the same
+    root).  The cost is about two evaluations of f at the final precision.
     """
     acc = enclosure.rel_accuracy_bits() if enclosure.is_finite() else 0
-    m = enclosure.mid()
-    P = BallPolynomial(coeffs, prec + 16)
-    f, df = P.f, P.df
     acc = max(acc, 16)
-    while 2 * acc < prec:             # each step doubles the correct bits; the last one is certified
-        acc = min(2 * acc - 8, prec)
+    m = enclosure.mid()
+    f = arb_poly([arb(c) for c in reversed(coeffs)])
+    df = f.derivative()
+    d = None
+    while True:
+        new = min(2 * acc - 8, prec)
+        with precision(new + 32):
+            fm = f(m)
         with precision(acc + 32):
-            step = f(m) / df(m)
-            if not step.is_finite():
-                return None
+            d = df(m)
+            step = fm / d
+        if not step.is_finite() or d.contains(0):
+            return None
+        if new >= prec:
+            break                        # fm, d at m: the certifying step below starts from here
+        with precision(new + 32):
             m = (m - step).mid()
-    with precision(prec + 16):
-        got = newton_certify(P, m, min_steps=0, max_steps=4)
-    if got is None or not isolating.contains(got[1]):
+        acc = new
+    # interval Newton on I = m +- delta, |m - root| being about |step|; f'(I) needs only the bits
+    # that m still lacks (plus a margin), the quotient too
+    with precision(prec + 32):
+        delta = (abs(step).upper() * 4 + abs(m).upper() * arb(2) ** (16 - prec)).upper()
+        interval = arb(m, delta)
+    with precision(max(prec - acc, 0) + 64):
+        deriv = df(interval)
+        if deriv.contains(0):
+            return None
+        q = fm / deriv
+    with precision(prec + 32):
+        newton = m - q
+    if not interval.contains_interior(newton) or not isolating.contains(interval):
         return None
-    return got[0]
+    return newton

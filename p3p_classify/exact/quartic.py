@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from flint import acb, arb, fmpq, fmpz_poly
+from flint import acb, arb, fmpq, fmpz, fmpz_poly
 
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import AlgebraicNumber, arb_interval, factor_over_q
@@ -31,10 +31,15 @@ __all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_
 
 
 def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
-    """Discriminant of a x^4 + b x^3 + c x^2 + d x + e (exact integers), as (4 I^3 - J^2) / 27."""
+    """Discriminant of a x^4 + b x^3 + c x^2 + d x + e (exact integers), as (4 I^3 - J^2) / 27.
+
+    Computed with flint integers (fast multiplication: the coefficients of huge inputs have
+    10^5 bits); returned as a Python int.
+    """
+    a, b, c, d, e = (fmpz(v) for v in (a, b, c, d, e))
     i = 12 * a * e - 3 * b * d + c * c
     j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
-    return (4 * i * i * i - j * j) // 27
+    return int((4 * i * i * i - j * j) // 27)
 
 
 def real_root_count(a: int, b: int, c: int, d: int, e: int):
@@ -44,6 +49,7 @@ def real_root_count(a: int, b: int, c: int, d: int, e: int):
         return None
     if disc < 0:
         return 2
+    a, b, c, d, e = (fmpz(v) for v in (a, b, c, d, e))
     P = 8 * a * c - 3 * b * b
     D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
     if P > 0 or D > 0:
