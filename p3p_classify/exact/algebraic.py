@@ -27,7 +27,8 @@ from flint import acb, arb, fmpq, fmpq_poly, fmpz_poly
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
 from p3p_classify.exact.isolation import isolate, refine_real_root
-from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, next_precision, precision, working_precision
+from p3p_classify.exact.precision import (BASE_PREC, accuracy_bits, check_precision, next_precision, precision,
+                                          working_precision)
 
 __all__ = ["AlgebraicNumber", "roots_of", "primitive", "factor_over_q", "eval_q", "arb_interval", "same_root",
            "compare_real", "image", "select_root"]
@@ -106,6 +107,7 @@ class AlgebraicNumber:
             with precision(prec):
                 return acb(self.rational)
         if prec > self._prec:
+            check_precision(prec, "refining an algebraic number")
             self._ball, self._prec = self._refined(prec), prec
         return self._ball
 

@@ -32,6 +32,7 @@ def in_y(mpoly) -> list[fmpq_poly]:
 
 
 def evaluate_in_y(E: list[fmpq_poly], xb, yb):
+    """E(x, y) at balls ``xb``, ``yb`` (Horner in y; run at the caller's working precision)."""
     total = acb(0)
     for coeff in reversed(E):
         total = total * yb + eval_q(coeff, xb)
@@ -39,6 +40,7 @@ def evaluate_in_y(E: list[fmpq_poly], xb, yb):
 
 
 def inverse_mod(c: fmpq_poly, phi: fmpq_poly) -> fmpq_poly:
+    """The inverse of c modulo phi (in Q[x]/phi); ZeroDivisionError if c and phi share a factor."""
     g, s, _ = c.xgcd(phi)
     if g.degree() != 0:
         raise ZeroDivisionError("not invertible modulo phi")

@@ -18,7 +18,7 @@ from math import floor, log10
 
 from flint import arb, fmpq, fmpz
 
-from p3p_classify.exact.precision import accuracy_bits, next_precision, working_precision
+from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, working_precision
 
 __all__ = ["ball_to_decimal", "rational_digits", "round_to_digits", "format_decimal", "digits_of_balls"]
 
@@ -143,7 +143,7 @@ def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = 
     not be 0 (a ball of 0 never gains relative accuracy); decide that exactly first.
     """
     need = accuracy_bits(digits)
-    prec = max(start or 0, working_precision(digits))
+    prec = check_precision(max(start or 0, working_precision(digits)), what)
     while True:
         x = ball_at(prec)
         have = x.rel_accuracy_bits() if x.is_finite() else None

@@ -21,10 +21,10 @@ from functools import lru_cache
 
 from flint import acb, arb, fmpq, fmpz, fmpz_poly
 
-from p3p_classify.errors import InternalError
+from p3p_classify.errors import InternalError, PrecisionError
 from p3p_classify.exact.algebraic import AlgebraicNumber, arb_interval, factor_over_q
 from p3p_classify.exact.isolation import BallPolynomial, newton_certify, refine_real_root
-from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
+from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
 
 __all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_simple_real_root",
            "certified_real_roots", "real_roots_of", "CertifiedRoot", "BallPolynomial"]
@@ -301,8 +301,11 @@ class CertifiedRoot(AlgebraicNumber):
         n = self._lead_times_x(self._ball.real, self._prec)
         if n is None:                          # the ball is too wide: one refinement to the bits it needs
             m, e = self._ball.real.mid().man_exp()
-            need = abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32
-            n = self._lead_times_x(self.real_ball(max(need, self._prec)), max(need, self._prec))
+            need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
+            try:
+                n = self._lead_times_x(self.real_ball(need), need)
+            except PrecisionError:             # beyond a service's precision cap: the exact route needs none
+                n = None
         if n is False:
             return None                        # lead * x is not an integer: x is irrational
         if n is None:                          # still undecided: compare the rational roots of F exactly
@@ -333,6 +336,7 @@ class CertifiedRoot(AlgebraicNumber):
             with precision(prec):
                 return acb(self._rational)
         if prec > self._prec:
+            check_precision(prec, "refining a certified root")
             got = refine_real_root(self._coeffs, self._ball.real, self._interval, prec + 16)
             if got is None:            # cannot happen for a simple root: try the plain certification
                 cert = certify_simple_real_root(self._coeffs, self._ball.real.mid(), prec + 16)
