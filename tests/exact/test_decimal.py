@@ -4,7 +4,7 @@ from __future__ import annotations
 import random
 from decimal import Context, Decimal
 
-from flint import arb, ctx, fmpq, fmpz
+from flint import arb, fmpq, fmpz
 
 from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, format_decimal, rational_digits
 from p3p_classify.exact.precision import precision
