@@ -60,17 +60,24 @@ def plain_newton(coeffs: tuple, start: arb, bits: int) -> arb:
     return m
 
 
+def digits_row(n: int, repeat: int):
+    """(plain Newton, x.digits(n), point.digits(n)) in seconds."""
+    pt = solve(*GENERIC).solutions[0]
+    coeffs, start = pt.x.coeffs, pt.x.current_ball().real
+
+    def fresh():
+        return solve(*GENERIC).solutions[0]         # a point never refined (the solve is not timed)
+    return (best(lambda: plain_newton(coeffs, start, working_precision(n)), repeat),
+            best(lambda point: point.x.digits(n), repeat, fresh),
+            best(lambda point: point.digits(n), repeat, fresh))
+
+
 def digits_table(repeat: int, max_digits: int) -> None:
     print("1. digits of a generic solution", GENERIC, "(certified fast path), best of", repeat)
     print(f"   {'N':>7} {'plain Newton':>13} {'x.digits':>10} {'ratio':>6} {'(x, y)':>10} {'ratio':>6}")
     n = 1000
     while n <= max_digits:
-        pt = solve(*GENERIC).solutions[0]
-        coeffs, start = pt.x.coeffs, pt.x.current_ball().real
-        t_plain = best(lambda: plain_newton(coeffs, start, working_precision(n)), repeat)
-        fresh = lambda: solve(*GENERIC).solutions[0]          # noqa: E731  (a point never refined)
-        t_x = best(lambda pt: pt.x.digits(n), repeat, fresh)
-        t_xy = best(lambda pt: pt.digits(n), repeat, fresh)
+        t_plain, t_x, t_xy = digits_row(n, repeat)
         print(f"   {n:>7} {t_plain * 1e3:>10.2f} ms {t_x * 1e3:>7.2f} ms {t_x / t_plain:>6.2f} "
               f"{t_xy * 1e3:>7.2f} ms {t_xy / t_plain:>6.2f}")
         n *= 10
@@ -96,12 +103,11 @@ def quartic_of(params):
     return primitive(compiled("R").specialise_univariate(params))
 
 
-def exact_layer(f) -> None:
+def exact_layer(f) -> list:
     """The exact layer's share of a solve: certified real roots of the quartic and their rationality."""
     coeffs = tuple(int(c) for c in reversed(f.coeffs()))
     roots = certified_real_roots(coeffs)
-    for enclosure, interval in roots or ():
-        CertifiedRoot(coeffs, enclosure, interval, 144).rational
+    return [CertifiedRoot(coeffs, enclosure, interval, 144).rational for enclosure, interval in roots or ()]
 
 
 def fitted_exponent(xs, ys) -> float:
@@ -109,6 +115,17 @@ def fitted_exponent(xs, ys) -> float:
     lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
     mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+def height_row(params, repeat: int):
+    """(solve_point, + report, exact layer, one isolation) in seconds, and the quartic's coefficient bits."""
+    f = quartic_of(params)
+    t_solve = best(lambda: solve_point(params), repeat)
+    t_report = best(lambda: result_to_dict(solve_point(params), 30), repeat)
+    t_exact = best(lambda: exact_layer(f), repeat)
+    with precision(160):
+        t_iso = best(lambda: f.complex_roots(), repeat)
+    return t_solve, t_report, t_exact, t_iso, f.height_bits()
 
 
 def height_table(repeat: int, max_bits: int) -> None:
@@ -119,15 +136,9 @@ def height_table(repeat: int, max_bits: int) -> None:
     rows = []
     bits = 64
     while bits <= max_bits:
-        params = known_solution_instance(bits, rng)
-        f = quartic_of(params)
-        t_solve = best(lambda: solve_point(params), repeat)
-        t_report = best(lambda: result_to_dict(solve_point(params), 30), repeat)
-        t_exact = best(lambda: exact_layer(f), repeat)
-        with precision(160):
-            t_iso = best(lambda: f.complex_roots(), repeat)
+        t_solve, t_report, t_exact, t_iso, height = height_row(known_solution_instance(bits, rng), repeat)
         rows.append((bits, t_solve, t_report, t_exact, t_iso))
-        print(f"   {bits:>5} {f.height_bits():>10} {t_solve * 1e3:>9.2f} ms {t_report * 1e3:>7.2f} ms "
+        print(f"   {bits:>5} {height:>10} {t_solve * 1e3:>9.2f} ms {t_report * 1e3:>7.2f} ms "
               f"{t_exact * 1e3:>9.2f} ms {t_iso * 1e3:>7.2f} ms {t_solve / t_iso:>10.1f}")
         bits *= 2
     xs = [r[0] for r in rows]
