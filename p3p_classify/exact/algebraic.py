@@ -73,13 +73,14 @@ def arb_interval(x: arb) -> tuple[fmpq, fmpq]:
 class AlgebraicNumber:
     """A root of the irreducible primitive polynomial ``poly``, isolated by ``ball`` (found at ``prec`` bits)."""
 
-    __slots__ = ("_poly", "_ball", "_prec", "is_real", "_rational")
+    __slots__ = ("_poly", "_ball", "_isolating", "_prec", "is_real", "_rational")
 
     def __init__(self, poly: fmpz_poly, ball: acb, prec: int):
         self._poly = poly
-        self._ball = ball
-        self._prec = prec
+        self._ball = ball                # the tightest enclosure so far (it isolates the root too)
         self.is_real = ball.imag.is_exact() and ball.imag == 0
+        self._isolating = ball.real if self.is_real else None   # the first isolating interval, kept wide
+        self._prec = prec
         self._rational = fmpq(-poly[0], poly[1]) if poly.degree() == 1 else None
 
     @property
@@ -115,7 +116,7 @@ class AlgebraicNumber:
         """A ball at ``prec`` bits around this root, inside or certified against the current one."""
         if self.is_real:             # certified Newton steps inside the isolating interval
             got = refine_real_root(tuple(int(c) for c in reversed(self.poly.coeffs())), self._ball.real,
-                                   self._ball.real, prec)
+                                   self._isolating, prec)
             if got is not None:
                 return acb(got)
         # Re-isolate: the one new ball meeting the current one holds this root.  Balls of other

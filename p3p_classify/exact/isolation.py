@@ -28,7 +28,7 @@ from flint import acb, acb_poly, arb, arb_poly, fmpq_poly, fmpz_poly
 from p3p_classify.exact.precision import BASE_PREC, precision
 
 __all__ = ["isolate", "isolate_coeffs", "sturm_real_root_count", "newton_polygon", "BallPolynomial",
-           "newton_certify", "refine_real_root", "SPREAD_BITS", "HUGE_BITS"]
+           "newton_certify", "refine_real_root", "exact_ball_polynomials", "SPREAD_BITS", "HUGE_BITS"]
 
 SPREAD_BITS = 96       # roots whose magnitudes differ by more than 2^96 ...
 HUGE_BITS = 400        # ... or coefficients this large (clustered roots are likely): Aberth first
@@ -214,6 +214,19 @@ def _validate(F, coeffs: tuple, zs):
 
 # ---- one simple real root: interval Newton --------------------------------------------------------
 
+def exact_ball_polynomials(coeffs: tuple):
+    """(f, f') as ball polynomials with exact coefficients, f = sum coeffs[i] x^(n-i) (integers).
+
+    The derivative is formed in integers: ``arb_poly.derivative`` rounds its coefficients to the
+    working precision, and a rounded f' turns Newton's quadratic convergence into a linear one
+    (about 53 bits a step at flint's default precision, for 500-bit coefficients).
+    """
+    n = len(coeffs) - 1
+    f = arb_poly([arb(c) for c in reversed(coeffs)])          # arb(int) is exact at any precision
+    df = arb_poly([arb(c * (n - i)) for i, c in reversed(list(enumerate(coeffs[:-1])))])
+    return f, df
+
+
 class BallPolynomial:
     """An integer polynomial as a ball polynomial with its derivative, for Newton steps at ``prec`` bits.
 
@@ -224,12 +237,10 @@ class BallPolynomial:
     __slots__ = ("coeffs", "prec", "lead", "f", "df", "margin")
 
     def __init__(self, coeffs: tuple, prec: int):
-        cs = [arb(c) for c in reversed(coeffs)]          # arb(int) is exact at any precision
         self.coeffs = coeffs
         self.prec = prec
-        self.lead = cs[-1]
-        self.f = arb_poly(cs)
-        self.df = self.f.derivative()
+        self.f, self.df = exact_ball_polynomials(coeffs)
+        self.lead = self.f[len(coeffs) - 1]
         self.margin = arb(2) ** (16 - prec)
 
 
@@ -272,15 +283,13 @@ def refine_real_root(coeffs: tuple, enclosure: arb, isolating: arb, prec: int):
     ``enclosure`` already has; each step evaluates f at the new accuracy and f' (and the
     quotient) at the old one, which is all Newton's method needs.  One interval Newton step
     N(I) = m - f(m) / f'(I) at ``prec`` bits then certifies the result (N(I) inside I proves
-    that I holds exactly one root), and I must lie inside ``isolating`` (so it is the same
-    root).  The cost is about two evaluations of f at the final precision.
+    that I holds exactly one root), and I must lie inside ``isolating`` or contain ``enclosure``
+    (so it is the same root).  The cost is about two evaluations of f at the final precision.
     """
     acc = enclosure.rel_accuracy_bits() if enclosure.is_finite() else 0
     acc = max(acc, 16)
     m = enclosure.mid()
-    f = arb_poly([arb(c) for c in reversed(coeffs)])
-    df = f.derivative()
-    d = None
+    f, df = exact_ball_polynomials(coeffs)
     while True:
         new = min(2 * acc - 8, prec)
         with precision(new + 32):
@@ -307,6 +316,9 @@ def refine_real_root(coeffs: tuple, enclosure: arb, isolating: arb, prec: int):
         q = fm / deriv
     with precision(prec + 32):
         newton = m - q
-    if not interval.contains_interior(newton) or not isolating.contains(interval):
+    if not interval.contains_interior(newton):
+        return None
+    # I holds exactly one root: ours if I lies in the isolating interval or I holds the old enclosure
+    if not (isolating.contains(interval) or interval.contains(enclosure)):
         return None
     return newton

@@ -234,11 +234,11 @@ class CertifiedRoot(AlgebraicNumber):
     factors over Q) are compared exactly with the isolating interval.
     """
 
-    __slots__ = ("_coeffs", "_interval", "_rational_known", "_lead")
+    __slots__ = ("_coeffs", "_rational_known", "_lead")
 
     def __init__(self, coeffs: tuple, enclosure: arb, interval: arb, prec: int, lead: arb | None = None):
         self._coeffs = coeffs
-        self._interval = interval
+        self._isolating = interval
         self._ball = acb(enclosure)
         self._prec = prec
         self.is_real = True
@@ -268,7 +268,7 @@ class CertifiedRoot(AlgebraicNumber):
 
     def _linear_factor(self, factors):
         """The linear factor whose root lies in the isolating interval (so is this root), or None."""
-        lo, hi = arb_interval(self._interval)
+        lo, hi = arb_interval(self._isolating)
         for f in factors:
             if f.degree() == 1 and lo <= fmpq(-f[0], f[1]) <= hi:
                 return f
@@ -319,7 +319,7 @@ class CertifiedRoot(AlgebraicNumber):
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
         cand = fmpq(n, lead)                   # a root of F; it is x iff it lies in x's isolating interval
-        lo, hi = arb_interval(self._interval)
+        lo, hi = arb_interval(self._isolating)
         return cand if lo <= cand <= hi else None
 
     def _lead_times_x(self, x: arb, prec: int):
@@ -337,10 +337,10 @@ class CertifiedRoot(AlgebraicNumber):
                 return acb(self._rational)
         if prec > self._prec:
             check_precision(prec, "refining a certified root")
-            got = refine_real_root(self._coeffs, self._ball.real, self._interval, prec + 16)
+            got = refine_real_root(self._coeffs, self._ball.real, self._isolating, prec + 16)
             if got is None:            # cannot happen for a simple root: try the plain certification
                 cert = certify_simple_real_root(self._coeffs, self._ball.real.mid(), prec + 16)
-                got = cert[0] if cert is not None and self._interval.contains(cert[1]) else None
+                got = cert[0] if cert is not None and self._isolating.contains(cert[1]) else None
             if got is None:            # ... and then the exact isolation
                 return AlgebraicNumber(self.poly, self._ball, self._prec).ball(prec)
             self._ball, self._prec = acb(got), prec

@@ -95,3 +95,17 @@ def test_tiny_p_and_r_grid():
     qs, bs = [Fraction(k, 10) for k in range(-19, 20)], [Fraction(k, 10) for k in range(1, 40)]
     for eps in ("1e-150", "1e-300"):
         _solves(eps, qs, bs)
+
+
+def test_refinement_converges_quadratically_with_huge_coefficients():
+    # 10^150 y^2 - y - 12 10^150 (y of p = r = 1e-150): f' was rounded to flint's default 53 bits, so
+    # each Newton step gained only ~56 bits and 20,000 digits ran for minutes (12 GB)
+    coeffs = (10 ** 150, -1, -12 * 10 ** 150)
+    with precision(64):
+        start = arb("3.464101615137754587", "1e-17")
+        iso = arb(3.4, 0.2)
+    got = refine_real_root(coeffs, start, iso, 70000)
+    assert got is not None and got.rel_accuracy_bits() >= 70000 - 2
+    with precision(70100):
+        exact = (1 + (1 + 48 * arb(10) ** 300).sqrt()) / (2 * arb(10) ** 150)
+    assert got.overlaps(exact)
