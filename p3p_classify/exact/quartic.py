@@ -311,10 +311,9 @@ class CertifiedRoot(AlgebraicNumber):
         if n is None:                          # still undecided: compare the rational roots of F exactly
             f = self._linear_factor(_factors_of(coeffs))
             return None if f is None else fmpq(-f[0], f[1])
-        ni = int(n)
-        total, lead_power = 0, 1               # lead^k * F(n / lead), exactly (homogeneous Horner)
+        total, lead_power = fmpz(0), fmpz(1)   # lead^k * F(n / lead), exactly (homogeneous Horner, flint integers)
         for c in coeffs:
-            total = total * ni + c * lead_power
+            total = total * n + c * lead_power
             lead_power *= lead
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
