@@ -42,7 +42,7 @@ from flint import arb, fmpq
 
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import precision
+from p3p_classify.exact.precision import precision
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.geometry.generator import KINDS, generate
 from p3p_classify.geometry.pose import solve_scene
