@@ -9,7 +9,7 @@ unchanged), d_C^2 p1 and d_C^2 p2 have rational coefficients (see
 
 * ``curve``: O is exactly on the circumcircle of A, B, C (decided in rationals): a curve of solutions;
 * ``certified``: the quartic's real roots are certified simple by interval Newton
-  (:func:`~p3p_classify.exact.algebraic.certified_real_roots`), and the signs of xi, eta and
+  (:func:`~p3p_classify.exact.quartic.certified_real_roots`), and the signs of xi, eta and
   v at each are certified by balls that exclude 0 -- the count holds for the exact position;
   failing that, the exact number-field route (:mod:`p3p_classify.research.numberfield`, here over Q)
   counts the distinct physical solutions exactly and the cell is ``certified`` too unless
@@ -29,7 +29,8 @@ from flint import arb, fmpq, fmpq_poly
 
 from p3p_classify.errors import GeometryError, InputError, PrecisionError
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import certified_real_roots, precision
+from p3p_classify.exact.precision import precision
+from p3p_classify.exact.quartic import certified_real_roots
 from p3p_classify.exact.rationals import to_rational
 
 __all__ = ["camera_map", "CameraMap", "parse_plane", "MAX_CELLS"]

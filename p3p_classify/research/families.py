@@ -44,7 +44,8 @@ from flint import acb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
 
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, compare_real, factor_over_q, roots_of
+from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real, factor_over_q, roots_of
+from p3p_classify.exact.precision import BASE_PREC
 from p3p_classify.exact.rationals import to_rational
 from p3p_classify.research.expressions import RationalFunction, parse_expression, parse_family
 from p3p_classify.research.numberfield import SHEARS, TUY, TXY, NumberField, count_solutions

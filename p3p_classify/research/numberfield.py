@@ -31,7 +31,8 @@ from __future__ import annotations
 from flint import acb, acb_poly, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p_classify.errors import InternalError, PrecisionError
-from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, precision
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q
+from p3p_classify.exact.precision import precision
 from p3p_classify.exact.bivariate import inverse_mod
 
 __all__ = ["NumberField", "count_solutions", "TXY", "TUY"]
