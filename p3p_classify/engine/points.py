@@ -10,11 +10,61 @@ from __future__ import annotations
 
 from flint import acb, fmpq_poly
 
-from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive
+from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
 from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, precision, working_precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
-__all__ = ["Point", "CertifiedPoint"]
+__all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
+
+
+def horner(coeffs, x):
+    """sum coeffs[i] x^i (constant first) for any x that supports + and * (fmpq, arb, ...).
+
+    A single coefficient is returned as it is.
+    """
+    terms = reversed(coeffs)
+    acc = next(terms)
+    for c in terms:
+        acc = acc * x + c
+    return acc
+
+
+def exact_form(num) -> dict:
+    """An algebraic number as JSON text: ``{"polynomial": [...], "interval": [lo, hi]}``.
+
+    ``polynomial``: its minimal polynomial's integer coefficients, constant first, as strings;
+    ``interval``: rationals (strings) isolating this root from the other real roots.
+    """
+    lo, hi = num.isolating_interval()
+    return {"polynomial": [str(c) for c in num.poly.coeffs()], "interval": [str(lo), str(hi)]}
+
+
+class Curve(str):
+    """A curve of solutions: an irreducible common factor of p1 and p2 (always a line).
+
+    The object is its equation's text (as flint prints it, "x - y - 1"), so it prints and
+    compares as that text; ``polynomial`` is the fmpq_mpoly in x, y and ``physical`` says,
+    decided exactly, whether the curve has a point with x > 0, y > 0, v > 0
+    (:func:`p3p_classify.engine.physical.curve_is_physical`).
+    """
+
+    def __new__(cls, polynomial, physical: bool):
+        obj = super().__new__(cls, str(polynomial))
+        obj.polynomial, obj.physical = polynomial, bool(physical)
+        return obj
+
+    @property
+    def equation(self) -> str:
+        """The equation's text (the curve is the zero set of this polynomial in x, y)."""
+        return str.__str__(self)
+
+    def to_dict(self) -> dict:
+        """``{"equation": text, "physical": bool}`` (the batch format's entry of ``curves``)."""
+        return {"equation": self.equation, "physical": self.physical}
+
+    def __repr__(self) -> str:
+        return f"Curve({self.equation!r}, physical={self.physical})"
 
 
 class Point:
@@ -43,17 +93,20 @@ class Point:
     # -- values -------------------------------------------------------------------------
     @property
     def y(self) -> AlgebraicNumber:
+        """y as an exact algebraic number (from ``y_of_x`` when y lies in Q(x))."""
         if self._y is None:
             self._y = image(self.y_of_x, self.x)
         return self._y
 
     @property
     def is_real(self) -> bool:
+        """Whether both coordinates are real (decided exactly)."""
         if not self.x.is_real:
             return False
         return True if self.y_of_x is not None else self.y.is_real
 
     def balls(self, prec: int = BASE_PREC):
+        """Complex balls (x, y) at about ``prec`` bits."""
         xb = self.x.ball(prec)
         if self.y_of_x is not None:
             with precision(prec):
@@ -127,6 +180,7 @@ class Point:
             prec *= 2
 
     def same_as(self, other: "Point") -> bool:
+        """Exactly: is ``other`` the same solution?"""
         if not self.x.equals(other.x):
             return False
         if self.y_of_x is not None and other.y_of_x is not None:
@@ -134,6 +188,7 @@ class Point:
         return self.y.equals(other.y)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
+        """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
         return self.x.digits(n), self.y.digits(n) if self.y_of_x is None else _lin_digits(self, n)
 
     def __repr__(self) -> str:
@@ -145,7 +200,6 @@ class Point:
 
 def _lin_digits(point: Point, n: int) -> str:
     """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
-    from p3p_classify.exact.decimal import ball_to_decimal, rational_digits
     if point.x.rational is not None:
         return rational_digits(point.y_of_x(point.x.rational), n)
     if point.y_of_x.degree() <= 0:          # y rational although x is not
@@ -164,22 +218,22 @@ def _lin_digits(point: Point, n: int) -> str:
 
 
 class CertifiedPoint(Point):
-    """A real solution of the main branch TS1 found by the certified fast path.
+    """A real solution of the main branch found by the certified fast path (:mod:`p3p_classify.engine.fast_path`).
 
-    x is a :class:`~p3p_classify.exact.quartic.CertifiedRoot` of the main quartic; on TS1,
-    y = -Q(x) / (b (r x - p)) exactly (``L = b p1 + (1 - a) p2`` is in the ideal of ES, and
-    b (r x - p) vanishes at no root of R because r^4 R(p/r) = K^2 != 0).  Balls of y come
-    from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x) mod phi) are
-    computed only when asked for.  ``physical`` is decided by the caller from certified balls.
+    x is a :class:`~p3p_classify.exact.quartic.CertifiedRoot` of the main quartic and
+    y = -h0(x) / h1(x) exactly, from a y-equation ``h1(x) y + h0(x)`` of the table (``h0``,
+    ``h1``: rational coefficients, constant first; h1(x) != 0 is certified by the fast path).
+    Balls of y come from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x)
+    mod phi) are computed only when asked for.  ``physical`` is decided by the fast path from
+    certified balls (:func:`p3p_classify.engine.physical.ball_physical`).
     """
 
-    __slots__ = ("_q", "_lin", "_yball", "_ykind", "physical", "siblings")
+    __slots__ = ("_h0", "_h1", "_yball", "_ykind", "physical", "siblings")
 
-    def __init__(self, x, qcoeffs: tuple, lin: tuple, yball, prec: int, sets=("TS1",)):
+    def __init__(self, x, h0, h1, yball, prec: int, sets=("TS1",)):
         self.x, self._phi, self._y_of_x, self.quadratic, self._y = x, None, None, None, None
         self.sets = list(sets)
-        self._q = qcoeffs        # (q2, q1, q0) fmpq: Q = q2 x^2 + q1 x + q0
-        self._lin = lin          # (l1, l0) fmpq: b (r x - p) = l1 x + l0
+        self._h0, self._h1 = h0, h1
         self._yball = (prec, yball)
         self._ykind = None       # None: unknown, else ("rational", fmpq) or ("irrational",)
         self.multiplicity = 1
@@ -187,31 +241,31 @@ class CertifiedPoint(Point):
         self.siblings = None     # every real solution of the instance (set by the solver)
 
     def _eval_y(self, xb):
-        (q2, q1, q0), (l1, l0) = self._q, self._lin
-        return -((xb * q2 + q1) * xb + q0) / (xb * l1 + l0)
+        return -horner(self._h0, xb) / horner(self._h1, xb)
 
     # -- exact forms, lazily --------------------------------------------------------------
     @property
     def phi(self) -> fmpq_poly:
+        """The minimal polynomial of x (factorised from the quartic on first use)."""
         if self._phi is None:
             self._phi = fmpq_poly(self.x.poly)
         return self._phi
 
     @property
     def y_of_x(self):
+        """h in Q[x] reduced mod phi with y = h(x) (computed on first use)."""
         if self._y_of_x is None:
             phi = self.phi
-            (q2, q1, q0), (l1, l0) = self._q, self._lin
-            num = fmpq_poly([-q0, -q1, -q2]) % phi
-            self._y_of_x = (num * inverse_mod(fmpq_poly([l0, l1]) % phi, phi)) % phi
+            num = -fmpq_poly(list(self._h0)) % phi
+            self._y_of_x = (num * inverse_mod(fmpq_poly(list(self._h1)) % phi, phi)) % phi
         return self._y_of_x
 
     @property
     def y(self) -> AlgebraicNumber:
+        """y as an exact algebraic number (a rational one without any factorisation)."""
         if self._y is None:
             rat = self.y_rational()
             if rat is not None:
-                from p3p_classify.exact.algebraic import primitive
                 self._y = AlgebraicNumber(primitive(fmpq_poly([-rat, 1])), acb(rat), BASE_PREC)
             else:
                 self._y = image(self.y_of_x, self.x)
@@ -229,8 +283,7 @@ class CertifiedPoint(Point):
         if self._ykind is None:
             xr = self.x.rational
             if xr is not None:
-                (q2, q1, q0), (l1, l0) = self._q, self._lin
-                self._ykind = ("rational", -((q2 * xr + q1) * xr + q0) / (l1 * xr + l0))
+                self._ykind = ("rational", -horner(self._h0, xr) / horner(self._h1, xr))
             else:
                 yb = self._yball[1]
                 others = self.siblings
@@ -244,9 +297,11 @@ class CertifiedPoint(Point):
     # -- values -------------------------------------------------------------------------
     @property
     def is_real(self) -> bool:
+        """Always True: the fast path certifies real roots only."""
         return True
 
     def balls(self, prec: int = BASE_PREC):
+        """Balls (x, y) at ``prec`` bits or better, y refined from x when needed."""
         have, yb = self._yball
         if prec <= have:
             return self.x.ball(have), yb
@@ -257,10 +312,11 @@ class CertifiedPoint(Point):
         return xb, yb
 
     def same_as(self, other: "Point") -> bool:
+        """Exactly: is ``other`` the same solution?"""
         return self is other or super().same_as(other)
 
     def digits(self, n: int = 30) -> tuple[str, str]:
-        from p3p_classify.exact.decimal import digits_of_balls, rational_digits
+        """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
         xs = self.x.digits(n)
         yr = self.y_rational()
         if yr is not None:
