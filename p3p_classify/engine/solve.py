@@ -19,8 +19,9 @@ from p3p_classify.engine.multiplicity import intersection_multiplicities, isolat
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
 from p3p_classify.errors import InputError, InternalError, PrecisionError
-from p3p_classify.exact.algebraic import (ball_to_decimal, compare_real, eval_q, factor_over_q, precision, roots_of,
-                                          select_root)
+from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
+from p3p_classify.exact.decimal import ball_to_decimal
+from p3p_classify.exact.precision import accuracy_bits, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
@@ -142,9 +143,9 @@ class SolveResult:
         r = self.params[2]
         if pt.sign(v_in_y(r)) <= 0:
             raise InputError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
-        need = digits * 3.33 + 8
+        need = accuracy_bits(digits)
         zero = [pt.x.sign() == 0, pt.sign([fmpq_poly([0]), fmpq_poly([1])]) == 0, False]
-        prec = int(need) + 40
+        prec = working_precision(digits)
         while True:
             xb, yb = pt.balls(prec)
             with precision(prec + 16):
