@@ -36,7 +36,7 @@ sys.path.insert(0, ROOT)
 
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly  # noqa: E402
 
-from p3p_classify.exact.algebraic import precision  # noqa: E402
+from p3p_classify.exact.precision import precision  # noqa: E402
 from p3p_classify.exact.bivariate import in_y  # noqa: E402
 from p3p_classify.io.report import result_to_dict  # noqa: E402
 from p3p_classify.engine.solve import solve_point  # noqa: E402
@@ -199,7 +199,7 @@ def main(argv=None):
         t_eng.append(e)
         t_ind.append(i)
         t_flo.append(fl)
-    fast = sum(1 for pt in pts if getattr(solve_point(pt), "_points", []) is None)
+    fast = sum(1 for pt in pts if solve_point(pt).route == "fast path")
 
     rows = [("engine: classify + solve, 30 digits", *stats(t_eng)),
             ("(a) independent route (no digits)", *stats(t_ind)),

@@ -92,7 +92,6 @@ REALIZABILITY: dict[str, str] = {
     "gram_determinant_nonnegative": "the three rays exist in space (Gram determinant of the unit rays >= 0, G <= 0)",
     "sides_positive": "the sides are positive (a > 0, b > 0)",
     "triangle_inequalities": "the sides sqrt(a), sqrt(b), 1 form a triangle",
-    "seed_I0_nonzero": "the seed's I0 is not 0 (not a condition of a real scene; listed for comparison)",
 }
 
 #: ``solve --verify ROUTE``: the routes and what they are.
