@@ -49,10 +49,10 @@ def save_figure(fig, path: str) -> None:
 
 
 def progress_bar(enabled: bool):
-    """A ``progress(done, total)`` callback drawing the stderr bar of :mod:`p3p_classify.io.jsonl`."""
+    """A ``progress(done, total)`` callback drawing the stderr bar of :mod:`p3p_classify.io.runner`."""
     if not enabled:
         return None
-    from p3p_classify.io.jsonl import _progress
+    from p3p_classify.io.runner import _progress
 
     def show(done, total):
         _progress(done, total)

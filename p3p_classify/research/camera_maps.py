@@ -268,12 +268,11 @@ def camera_map(points, plane, u_range, v_range, n: int, workers: int = 1, progre
     out = CameraMap(pts, pl, us, vs)
     tasks = [(pts, pl, us, v, circle) for v in vs]
     if workers > 1:
-        from p3p_classify.io.jsonl import _pool
-        with _pool(workers, lambda: None) as ex:
-            for j, rows in enumerate(ex.map(_row, tasks, chunksize=max(1, n // (8 * workers)))):
-                out.rows.extend(rows)
-                if progress:
-                    progress(j + 1, n)
+        from p3p_classify.io.runner import ordered_map
+        for j, rows in enumerate(ordered_map(_row, tasks, workers=workers)):
+            out.rows.extend(rows)
+            if progress:
+                progress(j + 1, n)
     else:
         for j, task in enumerate(tasks):
             out.rows.extend(_row(task))
