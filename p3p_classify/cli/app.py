@@ -40,6 +40,8 @@ def _cmd_solve(ns) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     d = result_to_dict(res, ns.digits, ns.exact)
+    if res.verification is not None:
+        d["verification"] = res.verification
     if ns.json:
         print(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
         return 0
@@ -61,6 +63,9 @@ def _cmd_solve(ns) -> int:
         print(f"table 1         {row['set']} (C{row['component']}): {row['count']} {relation}")
     for w in d["warnings"]:
         print(f"warning         {w}")
+    if res.verification is not None:
+        from p3p_classify.verify.msolve import describe
+        print(f"verification    {describe(res.verification)}")
     return 0
 
 
@@ -97,7 +102,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--digits", type=positive_int, default=30, help="significant digits of each decimal (default 30)")
     s.add_argument("--json", action="store_true")
     s.add_argument("--exact", action="store_true", help="include defining polynomials and isolating intervals")
-    s.add_argument("--verify", action="store_true", help="cross-check with the independent route")
+    s.add_argument("--verify", nargs="?", const=True, default=False, choices=["msolve"],
+                   help="cross-check with the independent route; --verify msolve: with msolve (optional extra)")
     s.set_defaults(func=_cmd_solve)
     bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects")
     bt.add_argument("input")

@@ -54,6 +54,7 @@ class SolveResult:
         self.warnings: list = []
         self._solutions = None
         self._sorted = False                # real_points are in ascending x with distinct x
+        self.verification = None            # the report of solve(..., verify="msolve")
 
     @property
     def points(self) -> list:
@@ -362,7 +363,7 @@ def _quartic_index():
     return _QUARTIC_INDEX
 
 
-def solve_point(params: tuple, verify: bool = False) -> SolveResult:
+def solve_point(params: tuple, verify: bool | str = False) -> SolveResult:
     cls = classify_point(params)
     if not cls.sets:
         raise AssertionError(f"no triangular set applies at {params}: the table is incomplete")
@@ -376,7 +377,10 @@ def solve_point(params: tuple, verify: bool = False) -> SolveResult:
             msg = f"TABLE 1 BOUND EXCEEDED by {row['set']}: {row['count']} > {row['bound']} at {params}"
             result.warnings.append(msg)
             _warnings.warn(msg, RuntimeWarning, stacklevel=2)
-    if verify:
+    if verify == "msolve":      # msolve's report (counts, boxes, time) is kept on the result
+        from p3p_classify.verify.msolve import verify_with_msolve
+        result.verification = verify_with_msolve(result)
+    elif verify:
         from p3p_classify.verify.oracle import check_against_oracle
         check_against_oracle(result)
     return result
@@ -395,11 +399,13 @@ def _table1_check(cls: Classification, result: SolveResult) -> list[dict]:
     return rows
 
 
-def solve(p, q, r, a, b, verify: bool = False) -> SolveResult:
+def solve(p, q, r, a, b, verify: bool | str = False) -> SolveResult:
     """Classify and solve the P3P system ES exactly at rational parameters.
 
     Values may be int, Fraction, str ("-3/7", "0.125"), float (read as its exact binary
     value), sympy Rational or flint fmpq.  ``verify=True`` also runs the independent
-    route (:mod:`p3p_classify.verify.oracle`) and raises on any disagreement.
+    route (:mod:`p3p_classify.verify.oracle`) and raises on any disagreement; ``verify="msolve"``
+    checks against msolve instead (optional extra ``msolve``) and keeps its report in
+    ``result.verification`` (:func:`p3p_classify.verify.msolve.verify_with_msolve`).
     """
     return solve_point(to_rationals((p, q, r, a, b), PARAMETERS), verify=verify)

@@ -51,7 +51,7 @@ from p3p_classify.table.polynomials import XY, es_polynomials
 
 __all__ = ["MsolveUnavailable", "MsolveSolutions", "find_msolve", "msolve_version", "polynomial_text", "es_input",
            "parse_number", "parse_output", "run_msolve", "msolve_solve", "physical_count", "verify_with_msolve",
-           "ENV_VARIABLE", "INSTALL_HINT"]
+           "describe", "ENV_VARIABLE", "INSTALL_HINT"]
 
 #: An explicit path to the msolve binary wins over the wheel and PATH.
 ENV_VARIABLE = "P3P_MSOLVE"
@@ -489,3 +489,25 @@ def verify_with_msolve(result, binary: str | None = None) -> dict:
                   n_real=len(sols.boxes), n_physical=n_physical, in_one_box_each=len(located),
                   precision_bits=sols.precision, msolve_runs=sols.runs, msolve_seconds=round(sols.seconds, 6))
     return report
+
+
+def describe(report: dict) -> str:
+    """The report of :func:`verify_with_msolve` in words (one line, for ``solve --verify msolve``).
+
+    >>> text = describe({"method": "msolve", "version": "0.10.1", "agrees": True, "zero_dimensional": True,
+    ...                  "n_complex": 4, "degree": 4, "n_real": 4, "n_physical": 4, "in_one_box_each": 4,
+    ...                  "precision_bits": 128, "msolve_runs": 1, "msolve_seconds": 0.0091})
+    >>> for part in text.split("; "):
+    ...     print(part)
+    msolve 0.10.1 agrees: 4 complex solutions (4 with multiplicity), 4 real, 4 physical
+    each real solution of the engine lies in its own msolve box (128 bits)
+    msolve took 9.1 ms (1 run, process start included)
+    """
+    head = f"msolve {report['version']} agrees"
+    runs = report["msolve_runs"]
+    took = f"msolve took {report['msolve_seconds'] * 1e3:.1f} ms ({runs} run{'s' if runs != 1 else ''}, process start included)"
+    if not report["zero_dimensional"]:
+        return f"{head}: infinitely many solutions (not zero-dimensional, a curve of solutions); {took}"
+    return (f"{head}: {report['n_complex']} complex solutions ({report['degree']} with multiplicity), "
+            f"{report['n_real']} real, {report['n_physical']} physical; each real solution of the engine lies in "
+            f"its own msolve box ({report['precision_bits']} bits); {took}")
