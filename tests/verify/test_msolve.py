@@ -300,6 +300,12 @@ def test_msolve_runs_on_es():
 
 @needs_msolve
 def test_refinement_decides_exact_zero_signs():
+    # (0, 0, -6/5, 4, 3) has two real solutions with x = 0 exactly and y irrational: msolve's boxes
+    # straddle x = 0 at every precision, so the zero test (ES with x added) must decide
+    res = solve(0, 0, "-6/5", 4, 3)
+    assert sum(pt.x.sign() == 0 for pt in res.real_solutions) == 2
+    report = ms.verify_with_msolve(res)
+    assert report["agrees"] and report["msolve_runs"] > 1 and report["n_physical"] == len(res.solutions) == 0
     # p = q = r = 2 with (1, 1) a solution: v = x^2 + y^2 - 2 x y = 0 there (not physical)
     res = solve(2, 2, 2, 2, 1)
     report = ms.verify_with_msolve(res)
