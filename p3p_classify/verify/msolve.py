@@ -255,9 +255,10 @@ def parse_output(text: str, precision: int = DEFAULT_PRECISION) -> MsolveSolutio
         param = data[1]
         if not (isinstance(param, list) and len(param) >= 6 and param[0] == 0 and isinstance(param[3], list)):
             raise InternalError(f"unexpected msolve parametrisation: {str(param)[:80]!r}")
-        degree = int(param[2])
-        n_distinct = int(param[5][1][0][0])
-        names = tuple(param[3])
+        try:
+            degree, n_distinct, names = int(param[2]), int(param[5][1][0][0]), tuple(param[3])
+        except (IndexError, TypeError, ValueError):
+            raise InternalError(f"unexpected msolve parametrisation: {str(param)[:80]!r}") from None
     real = data[-1]
     if not (isinstance(real, list) and len(real) == 2 and isinstance(real[1], list)):
         raise InternalError(f"unexpected list of real solutions in msolve output: {str(real)[:80]!r}")

@@ -53,7 +53,7 @@ def _grid(rng):
 def _boundary(name):
     def sample(rng):
         if name == "x = y":
-            v = fmpq(rng.randint(-42, 42), rng.randint(1, 7))
+            v = fmpq(rng.choice([-1, 1]) * rng.randint(1, 42), rng.randint(1, 7))   # v = 0 would give x = y = 0
             return through_point(rng, x=v, y=v)[0]
         return through_point(rng, **BOUNDARY[name])[0]
     return sample

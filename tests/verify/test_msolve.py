@@ -199,7 +199,8 @@ def test_parse_without_parametrisation_assumes_input_order():
 
 
 @pytest.mark.parametrize("bad", ["", "[0, [1, [[[1, 2]]]]:", "[0, [1, [[[2, 1], [0, 0]]]]]:", "[0, [1, [",
-                                 "[0, [1, []]]]:", "[7]:", "Bad file format (generators)."])
+                                 "[0, [1, []]]]:", "[7]:",
+                                 "[0, [0, 2, 4, ['x', 'y'], [0, 1], [1]], [1, []]]:", "Bad file format (generators)."])
 def test_parse_rejects_malformed_output(bad):
     with pytest.raises(InternalError):
         ms.parse_output(bad)
