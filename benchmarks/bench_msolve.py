@@ -15,13 +15,16 @@ instance by instance.  Rows:
 * (c) sympy: lex Groebner basis + CRootOf to 30 digits (``--sympy`` instances);
 * (d) msolve: one run (``-P 1``, real boxes of 128 bits, parsed exactly), wall clock of the
   process minus msolve's start-up, measured apart with a trivial system (x = y = 0) that goes
-  through the same path (temporary file, process, parse); also gross, and the whole
-  ``verify_with_msolve`` (msolve + physical signs + the engine's solutions located in the boxes).
+  through the same path (temporary file, process, parse), interleaved with the instance and
+  best of ``--repeat`` like it; the same for the CPU time (user + sys) of the msolve process;
+  also gross, and the whole ``verify_with_msolve`` (msolve + physical signs + the engine's
+  solutions located in the boxes).
 """
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import sys
 
@@ -43,9 +46,14 @@ def oracle_route(params):
     return oracle_solutions(*es_polynomials(params))
 
 
-def msolve_seconds(text: str, binary: str) -> float:
-    """Wall clock of one msolve process on ``text`` (as :func:`run_msolve` measures it)."""
-    return ms.run_msolve(text, binary=binary).seconds
+def msolve_seconds(text: str, binary: str) -> tuple[float, float]:
+    """(wall clock, CPU time user + sys) of one msolve process on ``text``: the wall clock as
+    :func:`run_msolve` measures it, the CPU time from the rusage of the reaped child (less
+    sensitive to other load on the machine)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    wall = ms.run_msolve(text, binary=binary).seconds
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
 def main(argv=None):
@@ -66,12 +74,8 @@ def main(argv=None):
     texts = [ms.es_input(pt) for pt in pts]
     for pt, f, text in zip(pts[:10], quartics[:10], texts[:10]):        # warm up caches and imports
         engine(pt), oracle_route(pt), independent_route(pt), floor_route(f), msolve_seconds(text, binary)
-    start_up = []
-    for _ in range(max(30, ns.repeat * 10)):
-        start_up.append(msolve_seconds(TRIVIAL, binary))
-    t_up = statistics.median(start_up)
-
-    cols = {k: [] for k in ("engine", "oracle", "indep", "floor", "msolve", "verify")}
+    cols = {k: [] for k in ("engine", "oracle", "indep", "floor", "msolve", "trivial", "msolve cpu", "trivial cpu",
+                            "verify")}
     for pt, f, text in zip(pts, quartics, texts):
         best = dict.fromkeys(cols, float("inf"))
         for _ in range(ns.repeat):
@@ -79,12 +83,17 @@ def main(argv=None):
             best["oracle"] = min(best["oracle"], _time(oracle_route, pt))
             best["indep"] = min(best["indep"], _time(independent_route, pt))
             best["floor"] = min(best["floor"], _time(floor_route, f))
-            best["msolve"] = min(best["msolve"], msolve_seconds(text, binary))
+            # msolve on the instance and on the trivial system, interleaved: the start-up is
+            # measured under the same load as the instance it is subtracted from
+            for key, src in (("msolve", text), ("trivial", TRIVIAL)):
+                wall, cpu = msolve_seconds(src, binary)
+                best[key], best[key + " cpu"] = min(best[key], wall), min(best[key + " cpu"], cpu)
         res = solve_point(pt)
         best["verify"] = _time(ms.verify_with_msolve, res, binary)
         for k, v in best.items():
             cols[k].append(v)
-    net = [max(t - t_up, 0.0) for t in cols["msolve"]]
+    net = [t - u for t, u in zip(cols["msolve"], cols["trivial"])]
+    net_cpu = [t - u for t, u in zip(cols["msolve cpu"], cols["trivial cpu"])]
     t_sym = [_time(sympy_route, pt) for pt in pts[:ns.sympy]]
 
     rows = [("engine: classify + solve, 30 digits", *stats(cols["engine"])),
@@ -92,8 +101,10 @@ def main(argv=None):
             ("(a') independent route, signs (bench_solve)", *stats(cols["indep"])),
             ("(b) floor: one complex_roots of R", *stats(cols["floor"])),
             ("(d) msolve, net of process start-up", *stats(net)),
+            ("    msolve CPU (user + sys), net of start-up", *stats(net_cpu)),
             ("    msolve, gross (one process)", *stats(cols["msolve"])),
-            ("    msolve start-up alone (trivial system)", t_up, sorted(start_up)[int(0.9 * len(start_up))]),
+            ("    msolve start-up alone (trivial system)", *stats(cols["trivial"])),
+            ("    msolve start-up CPU (user + sys)", *stats(cols["trivial cpu"])),
             ("    verify_with_msolve (gross, once)", *stats(cols["verify"]))]
     if t_sym:
         rows.insert(4, (f"(c) sympy Groebner + CRootOf ({len(t_sym)} inst.)", *stats(t_sym)))
@@ -108,11 +119,12 @@ def main(argv=None):
         print(f"{name:46s} {med * 1e6:10.1f}us {p90 * 1e6:10.1f}us")
     em = stats(cols["engine"])[0]
     print()
-    print(f"msolve (net) / engine      : {stats(net)[0] / em:8.0f}x  (median of per-instance ratios "
-          f"{statistics.median(n / e for n, e in zip(net, cols['engine'])):.0f}x)")
-    print(f"msolve (net) / oracle      : {stats(net)[0] / stats(cols['oracle'])[0]:8.1f}x")
+    nm = stats(net)[0]
+    print(f"msolve (net) / engine      : {nm / em:8.0f}x  (median of per-instance ratios "
+          f"{statistics.median(n / e for n, e in zip(net, cols['engine'])):.0f}x; CPU: {stats(net_cpu)[0] / em:.0f}x)")
+    print(f"msolve (net) / oracle      : {nm / stats(cols['oracle'])[0]:8.1f}x")
     if t_sym:
-        print(f"sympy / msolve (net)       : {stats(t_sym)[0] / stats(net)[0]:8.0f}x")
+        print(f"sympy / msolve (net)       : {stats(t_sym)[0] / nm:8.0f}x")
     return 0
 
 
