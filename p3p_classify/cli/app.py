@@ -10,6 +10,7 @@ from p3p_classify.io.jsonl import exact_value, record, run
 from p3p_classify.exact.rationals import InputError, to_rational
 from p3p_classify.io.report import result_to_dict
 from p3p_classify.cli import geometry as cli_geometry
+from p3p_classify.cli import groundtruth as cli_groundtruth
 from p3p_classify.cli import maps as cli_maps
 
 KEYS = ("p", "q", "r", "a", "b")
@@ -79,7 +80,7 @@ def _cmd_batch(ns) -> int:
 
 
 def _cmd_derive(ns) -> int:
-    from p3p_classify.derive.checks import check_names, run_checks
+    from p3p_classify.derive.registry import check_names, run_checks
     if ns.list:
         for name, doc in check_names():
             print(f"{name:28s} {doc}")
@@ -122,6 +123,7 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("-v", "--verbose", action="store_true", help="print every check, its time and its proof")
     d.set_defaults(func=_cmd_derive)
     cli_geometry.add_commands(sub)      # pose-batch, generate
+    cli_groundtruth.add_commands(sub)   # dataset, evaluate
     cli_maps.add_commands(sub)          # map
     return ap
 
