@@ -140,7 +140,7 @@ def _cross_check(share: float, workers: int, capsys):
               f"({sum(r['task'][0] == 'sampler' for r in results)} samplers), {len(strata)} distinct strata "
               f"(sets of vanishing conditions), {sum(r['curves'] for r in results)} curves of solutions, "
               f"{sum(r['real'] for r in results)} real and {sum(r['physical'] for r in results)} physical "
-              f"solutions matched; {wall:.1f} s wall clock with {workers} workers, "
+              f"solutions matched; {wall:.1f} s wall clock with {workers} worker{'s' if workers > 1 else ''}, "
               f"{sum(r['msolve_seconds'] for r in results):.1f} s of msolve processes in all; {len(failures)} failures")
         for f in failures[:20]:
             print("  FAILED", f)
