@@ -19,7 +19,7 @@ What it reads from the table's row, once per row object (:func:`main_branch`):
   at each root.
 
 Why the answer is complete and exact: if f has degree 4 and is squarefree (nonzero
-discriminant, decided exactly by :func:`~p3p_classify.exact.algebraic.certified_real_roots`), ES
+discriminant, decided exactly by :func:`~p3p_classify.exact.quartic.certified_real_roots`), ES
 has exactly 4 distinct solutions, each simple: p2 has the constant y^2-coefficient -b != 0, so
 the order of a root x0 of f = Res_y(p1, p2) is the sum of the intersection multiplicities over
 the solutions with x = x0, and here each such fibre holds exactly one solution.  Physical signs
@@ -35,7 +35,7 @@ from flint import acb, arb, arb_poly, ctx
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
 from p3p_classify.engine.physical import ball_physical
 from p3p_classify.engine.points import CertifiedPoint
-from p3p_classify.exact.algebraic import CertifiedRoot, certified_real_roots
+from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots
 from p3p_classify.table.decomposition import CONDITIONS, FREE, POLYNOMIALS, TriangularSet
 from p3p_classify.table.polynomials import coefficient_function
 from p3p_classify.table.text import FLINT_RING, flint_namespace

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from flint import acb, fmpq_poly
 
-from p3p_classify.errors import PrecisionError
-from p3p_classify.exact.algebraic import (BASE_PREC, AlgebraicNumber, ball_to_decimal, eval_q, image, precision,
-                                          primitive, rational_digits)
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive
+from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
+from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, precision, working_precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
 __all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
@@ -204,13 +204,13 @@ def _lin_digits(point: Point, n: int) -> str:
         return rational_digits(point.y_of_x(point.x.rational), n)
     if point.y_of_x.degree() <= 0:          # y rational although x is not
         return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
-    prec = int(n * 3.33) + 40
+    prec = working_precision(n)
     while True:
         _, yb = point.balls(prec)
         yr = yb.real
         if yr.is_exact() and yr == 0:
             return point.y.digits(n)
-        if yr.rel_accuracy_bits() > n * 3.33 + 8:
+        if yr.rel_accuracy_bits() >= accuracy_bits(n):
             return ball_to_decimal(yr, n)
         prec *= 2
         if prec > 1 << 14:   # y = 0 exactly with x irrational: defer to the exact number
@@ -220,7 +220,7 @@ def _lin_digits(point: Point, n: int) -> str:
 class CertifiedPoint(Point):
     """A real solution of the main branch found by the certified fast path (:mod:`p3p_classify.engine.fast_path`).
 
-    x is a :class:`~p3p_classify.exact.algebraic.CertifiedRoot` of the main quartic and
+    x is a :class:`~p3p_classify.exact.quartic.CertifiedRoot` of the main quartic and
     y = -h0(x) / h1(x) exactly, from a y-equation ``h1(x) y + h0(x)`` of the table (``h0``,
     ``h1``: rational coefficients, constant first; h1(x) != 0 is certified by the fast path).
     Balls of y come from balls of x.  The exact forms (minimal polynomial phi of x, y = h(x)
@@ -317,22 +317,9 @@ class CertifiedPoint(Point):
 
     def digits(self, n: int = 30) -> tuple[str, str]:
         """(x, y) as decimal strings with ``n`` correct significant digits (exact when rational)."""
-        x = self.x
-        xr = x.rational
-        need = n * 3.33 + 8
-        if xr is not None:
-            xs = rational_digits(xr, n)
-        else:
-            xb = x.ball(BASE_PREC).real      # the certified enclosure (no refinement at this precision)
-            xs = ball_to_decimal(xb, n) if xb.rel_accuracy_bits() > need else x.digits(n)
+        xs = self.x.digits(n)
         yr = self.y_rational()
         if yr is not None:
             return xs, rational_digits(yr, n)
-        prec, yb = self._yball
-        while True:
-            if yb.real.rel_accuracy_bits() > need:
-                return xs, ball_to_decimal(yb.real, n)
-            prec *= 2
-            if prec > 1 << 16:
-                raise PrecisionError(f"{n} digits of y not reached at 2^16 bits")
-            _, yb = self.balls(prec)
+        return xs, digits_of_balls(lambda prec: self.balls(prec)[1].real, n, start=self._yball[0],
+                                   what=f"{n} digits of a solution")

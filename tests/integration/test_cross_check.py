@@ -200,7 +200,7 @@ def _oracle_physical_digits(params, digits):
     comparison below fails).
     """
     from flint import arb
-    from p3p_classify.exact.algebraic import precision
+    from p3p_classify.exact.precision import precision
     from p3p_classify.verify.oracle import oracle_solutions
     out = []
     for x, y, _ in oracle_solutions(*es_polynomials(params)):
