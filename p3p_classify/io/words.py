@@ -97,6 +97,7 @@ REALIZABILITY: dict[str, str] = {
 #: ``solve --verify ROUTE``: the routes and what they are.
 ROUTES: dict[str, str] = {
     "oracle": "the independent route (a shear, a resultant and factorisation over Q)",
+    "msolve": "msolve, an independent exact real solver (F4 Groebner bases; the optional msolve extra)",
 }
 
 
