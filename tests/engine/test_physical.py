@@ -183,3 +183,9 @@ def test_ball_and_exact_forms_agree_on_every_stratum():
                     assert ball == is_physical(pt, r), name
                     checked += 1
     assert checked > 100
+
+
+def test_curve_of_solutions_is_reported():
+    res = solve(-1, 1, 1, 1, 1, verify=True)
+    assert res.infinite and res.curves == ["x - y - 1"]
+    assert res.curves[0].equation == "x - y - 1" and res.curves[0].physical      # (x, x - 1) for x > 1

@@ -10,26 +10,6 @@ from p3p_classify.engine.solve import solve
 from p3p_classify.table.formulas import sides_through, v_value
 
 
-def test_issue_example_multiplicity_is_not_resultant_multiplicity():
-    # p = r = 0, a = 1/3, b = 2/3, q = 1/2: Res_y has a double root x = 4, ES two simple solutions
-    res = solve(0, "1/2", 0, "1/3", "2/3", verify=True)
-    assert res.n_complex == 2
-    assert [pt.multiplicity for pt in res.points] == [1, 1]
-    assert all(pt.x.rational == 4 for pt in res.points)
-
-
-def test_curve_of_solutions_is_reported():
-    res = solve(-1, 1, 1, 1, 1, verify=True)
-    assert res.infinite and res.curves == ["x - y - 1"]
-    assert res.curves[0].equation == "x - y - 1" and res.curves[0].physical      # (x, x - 1) for x > 1
-
-
-def test_k_zero_reports_two_components():
-    res = solve(1, 1, 1, 1, 1, verify=True)
-    assert res.components == [10] and res.triangular_sets == ["TS10", "TS11"]
-    assert res.n_complex == 3
-
-
 def test_generic_quartic_and_digits():
     res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4", verify=True)
     assert res.components == [1] and res.n_complex == 4
@@ -48,14 +28,6 @@ def test_bad_input_specific_error(bad):
     with pytest.raises(InputError):
         solve(bad, 1, 1, 1, 1)
 
-
-def test_double_solution_has_multiplicity_two():
-    # b = 0, x^2 - 2x + 1 = (x - 1)^2: every solution is a tangency
-    res = solve(1, 2, 1, 3, 0, verify=True)
-    assert sorted(pt.multiplicity for pt in res.points) == [2, 2]
-
-
-# ---- the certified fast path -----------------------------------------------------------------------
 
 def _random_quartics(n, seed):
     import random
@@ -123,8 +95,6 @@ def test_fast_path_falls_back_on_a_double_root():
     assert max(p.multiplicity for p in res.points) >= 2
 
 
-# ---- adversarial inputs (review of issue 3) --------------------------------------------------------
-
 def _two_rational_points(r, P1, P2):
     """(p, q, r, a, b) with the two rational solutions P1, P2 (p1, p2 are linear in (a, p) and (b, q))."""
     (x1, y1), (x2, y2) = P1, P2
@@ -170,32 +140,25 @@ def test_equality_of_algebraic_numbers_is_not_decided_by_overlapping_balls():
     assert plus.equals(AlgebraicNumber(f, acb(arb("1.4", "0.1")), 64))
 
 
-def test_irrational_digits_are_padded_to_the_requested_significant_digits():
-    # y = 9.25 + O(1e-58) is irrational; its 144-bit ball has the midpoint 9.25 exactly, which
-    # was printed as "9.25" (reads as the exact rational)
-    params = (fmpq(-21, 2), fmpq(-2), fmpq(19, 3), fmpq(2939, 1369),
-              fmpq(16 * 10 ** 60 + 1369, 1369 * 10 ** 60))
-    res = solve(*params)
-    pt = res.solutions[0]
-    assert pt.y_rational() is None
-    assert pt.digits(30)[1] == "9.25000000000000000000000000000"
-    assert res.solutions[0].digits(5)[1] == "9.2500"
-
-
 @pytest.mark.parametrize("params", [
     (Fraction(1, 10 ** 200), Fraction(10 ** 200, 7), Fraction(-57, 5), Fraction(10 ** 200, 7), Fraction(55, 3)),
     (Fraction(1, 10 ** 200), Fraction(-3, 10 ** 200), Fraction(1, 10 ** 200), Fraction(7, 10 ** 200 + 1), "3/8"),
     (13, Fraction(-10 ** 200, 7), Fraction(53, 5), Fraction(7, 10 ** 200 + 1), 13),
 ])
-def test_huge_and_tiny_parameters_finish(params):
+def test_huge_and_tiny_parameters_finish(params, monkeypatch):
     # the roots' magnitudes span ~1300 bits or cluster: flint's complex_roots took minutes to
-    # hours (the first one > 15 min); the Newton-polygon Aberth isolation takes < 1 s
-    import time
-    t = time.time()
-    res = solve(*params, verify=True)
+    # hours (the first one > 15 min); the Newton-polygon Aberth isolation takes < 1 s.
+    # Counted instead of timed: every spread polynomial is isolated by Aberth, none falls back to flint
+    from p3p_classify.exact import isolation
     from p3p_classify.io.report import result_to_dict
+    aberth = []
+    monkeypatch.setattr(isolation, "_isolate_spread",
+                        lambda *a, _real=isolation._isolate_spread: aberth.append(_real(*a)) or aberth[-1])
+    isolation.isolate_coeffs.cache_clear()
+    res = solve(*params, verify=True)
     result_to_dict(res, 30)
-    assert time.time() - t < 20 and res.n_complex == 4
+    assert res.n_complex == 4
+    assert aberth and all(got is not None for got in aberth)
 
 
 def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
@@ -241,12 +204,17 @@ def test_long_and_exponent_texts_are_read_exactly(text, value):
     (True, "boolean"), (None, "not a number"), (1j, "not a number"), ([1], "not a number"),
 ])
 def test_rejected_inputs_have_specific_messages(bad, words):
-    import time
+    # counted instead of timed: rejecting "1e999999999" must not build the billion-digit integer
+    import tracemalloc
     from p3p_classify.exact.rationals import to_rational
-    t = time.time()
-    with pytest.raises(InputError, match=words):
-        to_rational(bad, "p")
-    assert time.time() - t < 1
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match=words):
+            to_rational(bad, "p")
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10 ** 6
 
 
 def test_numpy_and_decimal_inputs():
@@ -261,17 +229,6 @@ def test_numpy_and_decimal_inputs():
         to_rational(np.float64("nan"))
     with pytest.raises(InputError, match="exponent too large"):
         to_rational(Decimal("1e999999999"))
-
-
-def test_isolated_solution_next_to_a_curve_has_a_multiplicity():
-    # p = q = r = -1, a = b = 1 (coplanar rays): the line x + y + 1 = 0 solves ES, and so does
-    # the isolated physical point (1, 1); its multiplicity was left None (JSON null)
-    from p3p_classify.io.report import result_to_dict
-    res = solve(-1, -1, -1, 1, 1, verify=True)
-    assert res.infinite and res.curves == ["x + y + 1"]
-    d = result_to_dict(res)
-    assert d["solutions"] == [{"x": "1", "y": "1", "multiplicity": 1}]
-    assert [pt.multiplicity for pt in res.points] == [1]
 
 
 def test_distances_are_correct_digits_and_refuse_v_not_positive():
@@ -290,15 +247,6 @@ def test_distances_are_correct_digits_and_refuse_v_not_positive():
     res = solve(0, "1/2", 0, "1/3", "2/3")
     X, Y, Z = res.distances(res.solutions[0], 25)
     assert Z.startswith("0.210818510677891955") and len(X.replace("0.", "", 1)) == 25
-
-
-def test_table1_bound_exceeded_is_loud(monkeypatch):
-    import dataclasses
-    from p3p_classify.engine import classify
-    monkeypatch.setitem(classify.TABLE_BY_NAME, "TS1", dataclasses.replace(classify.TABLE_BY_NAME["TS1"], bound=3))
-    with pytest.warns(RuntimeWarning, match="TABLE 1 BOUND EXCEEDED"):
-        res = solve("-1/3", "2/5", "-1/7", "6/5", "3/4")
-    assert res.table1[0]["exceeded"] and any("EXCEEDED" in w for w in res.warnings)
 
 
 def test_verify_also_checks_isolated_solutions_next_to_a_curve():

@@ -1,4 +1,4 @@
-"""generate and pose-batch on the command line: bad counts, help, broken pipes, full disks, new options."""
+"""generate and pose-batch on the command line: round trips, bad lines, help, broken pipes, full disks, workers."""
 import json
 import os
 import subprocess
@@ -72,3 +72,52 @@ def test_pose_batch_new_options_keep_specific_errors(tmp_path):
     assert binary[1].startswith("world[0]: expected 3 coordinates, got the number 1")
     echoed = [json.loads(ln)["error"] for ln in run_cli("pose-batch", src, "--echo-input").stdout.splitlines()]
     assert echoed[0] is None and echoed[1] == binary[1]
+
+
+def test_generate_then_pose_batch_round_trip(tmp_path):
+    scenes = tmp_path / "scenes.jsonl"
+    out = run_cli("generate", "--kind", "danger-cylinder", "-n", "3", "--seed", "4", "-o", str(scenes))
+    assert out.returncode == 0, out.stderr
+    lines = scenes.read_text().splitlines()
+    bad = ['not json', '[1, 2]', '{"world": [[0,0,0],[1,0,0],[0,1,0]], "bearings": [[0,0,1],[0,1,1],[NaN,0,1]]}',
+           '{"bearings": []}', '{"world": [[0,0,0],[1,0,0],[0,1,0]], "bearings": [[0,0,1],[0,1,1],[1,0,1]], "poses": 1}']
+    inp = "\n".join(lines[:1] + bad + lines[1:]) + "\n"
+    out = run_cli("pose-batch", "-", "--digits", "25", stdin=inp)
+    assert out.returncode == 0, out.stderr
+    rows = [json.loads(x) for x in out.stdout.splitlines()]
+    assert len(rows) == 8
+    good = [rows[0]] + rows[6:]
+    for row in good:
+        assert row["error"] is None
+        assert row["selected"] == row["truth"]["true_index"]
+        assert len(row["poses"]) == len(row["truth"]["solutions"])
+        depths = [p["depths"] for p in row["poses"]]
+        assert depths == sorted(depths, key=lambda d: (float(d[0]), float(d[1])))
+    assert "not JSON" in rows[1]["error"] and "not a JSON object" in rows[2]["error"]
+    assert "not a finite number: NaN" in rows[3]["error"] and "missing key: world" in rows[4]["error"]
+    assert "clash" in rows[5]["error"]
+    assert "pose-batch: 8 lines, 3 solved, 5 with errors" in out.stderr
+
+
+def test_generate_unknown_kind_fails_cleanly():
+    out = run_cli("generate", "--kind", "nonsense")
+    assert out.returncode != 0 and "unknown kind" in out.stderr and "'coplanar rays,K=0'" in out.stderr
+
+
+def test_pose_batch_rejects_bad_digits():
+    out = run_cli("pose-batch", "-", "--digits", "0", stdin="")
+    assert out.returncode == 2 and "at least 1" in out.stderr
+
+
+def test_pose_batch_workers_keep_the_order(tmp_path):
+    scenes = tmp_path / "scenes.jsonl"
+    assert run_cli("generate", "--kind", "generic", "-n", "40", "--seed", "9", "-o", str(scenes)).returncode == 0
+    lines = scenes.read_text().splitlines()
+    inp = "\n".join(lines[:20] + ['{"world": 1}', "oops"] + lines[20:]) + "\n"
+    one = run_cli("pose-batch", "-", "--digits", "12", stdin=inp)
+    two = run_cli("pose-batch", "-", "--digits", "12", "--workers", "2", stdin=inp)
+    assert one.returncode == two.returncode == 0 and one.stdout == two.stdout
+    rows = [json.loads(x) for x in two.stdout.splitlines()]
+    assert [r.get("kind") for r in rows] == ["generic"] * 20 + [None, None] + ["generic"] * 20
+    assert "world: expected a list of rows, got 1" == rows[20]["error"] and "not JSON" in rows[21]["error"]
+    assert all(r["selected"] == r["truth"]["true_index"] for r in rows if "truth" in r)

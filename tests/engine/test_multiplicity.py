@@ -1,0 +1,27 @@
+"""Multiplicities of the solutions: intersection multiplicity of ES, not of the resultant; next to a curve."""
+from p3p_classify.engine.solve import solve
+
+
+def test_issue_example_multiplicity_is_not_resultant_multiplicity():
+    # p = r = 0, a = 1/3, b = 2/3, q = 1/2: Res_y has a double root x = 4, ES two simple solutions
+    res = solve(0, "1/2", 0, "1/3", "2/3", verify=True)
+    assert res.n_complex == 2
+    assert [pt.multiplicity for pt in res.points] == [1, 1]
+    assert all(pt.x.rational == 4 for pt in res.points)
+
+
+def test_double_solution_has_multiplicity_two():
+    # b = 0, x^2 - 2x + 1 = (x - 1)^2: every solution is a tangency
+    res = solve(1, 2, 1, 3, 0, verify=True)
+    assert sorted(pt.multiplicity for pt in res.points) == [2, 2]
+
+
+def test_isolated_solution_next_to_a_curve_has_a_multiplicity():
+    # p = q = r = -1, a = b = 1 (coplanar rays): the line x + y + 1 = 0 solves ES, and so does
+    # the isolated physical point (1, 1); its multiplicity was left None (JSON null)
+    from p3p_classify.io.report import result_to_dict
+    res = solve(-1, -1, -1, 1, 1, verify=True)
+    assert res.infinite and res.curves == ["x + y + 1"]
+    d = result_to_dict(res)
+    assert d["solutions"] == [{"x": "1", "y": "1", "multiplicity": 1}]
+    assert [pt.multiplicity for pt in res.points] == [1]
