@@ -31,9 +31,9 @@ def rational(text):
 
 
 def as_float(text) -> float:
-    """The float nearest the "num/den" text of a JSON record."""
+    """The float nearest the "num/den" (or decimal) text of a JSON record."""
     num, _, den = str(text).partition("/")
-    return int(num) / int(den or 1)
+    return int(num) / int(den) if den else float(num)
 
 
 def record_truth(rec) -> tuple:

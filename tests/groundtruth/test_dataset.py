@@ -6,16 +6,12 @@ import pytest
 from flint import fmpq
 
 from p3p_classify.errors import InputError
-from p3p_classify.exact.rationals import to_rational
 from p3p_classify.groundtruth.dataset import dataset, load_dataset, pose_distance, write_dataset
 from p3p_classify.table.polynomials import condition_value
+from tests.conftest import rational
 
 KEYS = {"id", "scene_id", "kind", "world", "bearings", "image_points", "K", "poses", "true_index", "curve",
         "vanishing", "components", "truth", "rounding", "params", "labelling"}
-
-
-def _q(text):
-    return to_rational(text)
 
 
 def test_records_have_the_documented_keys(small):
@@ -41,16 +37,16 @@ def test_float_inputs_are_the_exact_values_rounded_once(small):
     for rec in small:
         ex = rec["exact_input"]
         for key in ("world", "bearings"):
-            assert rec[key] == [[int(_q(c).p) / int(_q(c).q) for c in row] for row in ex[key][:3]]
+            assert rec[key] == [[int(rational(c).p) / int(rational(c).q) for c in row] for row in ex[key][:3]]
         for pix, u in zip(rec["image_points"], ex["bearings"]):
-            u = [_q(c) for c in u]
+            u = [rational(c) for c in u]
             assert pix == [int((u[0] / u[2]).p) / int((u[0] / u[2]).q), int((u[1] / u[2]).p) / int((u[1] / u[2]).q)]
         # the true pose maps the exact world points onto their exact bearings
-        R = [[_q(c) for c in row] for row in rec["truth"]["R"]]
-        t = [_q(c) for c in rec["truth"]["t"]]
+        R = [[rational(c) for c in row] for row in rec["truth"]["R"]]
+        t = [rational(c) for c in rec["truth"]["t"]]
         for X, u, d in zip(ex["world"], ex["bearings"], rec["truth"]["depths"]):
-            cam = [sum(R[i][j] * _q(X[j]) for j in range(3)) + t[i] for i in range(3)]
-            assert cam == [_q(d) * _q(c) for c in u]
+            cam = [sum(R[i][j] * rational(X[j]) for j in range(3)) + t[i] for i in range(3)]
+            assert cam == [rational(d) * rational(c) for c in u]
     assert small[0]["K"] == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 
@@ -79,14 +75,14 @@ def test_relabel_all_gives_six_labellings_of_one_scene():
     where = {tuple(r["labelling"]): {"p", "q", "r"} & set(r["vanishing"]) for r in recs}
     assert where[(0, 1, 2)] == {"r"} and where[(1, 2, 0)] == {"q"} and where[(2, 0, 1)] == {"p"}
     for r in recs:
-        params = tuple(_q(r["params"][k]) for k in "pqrab")
+        params = tuple(rational(r["params"][k]) for k in "pqrab")
         assert all(condition_value(n, params) == 0 for n in r["vanishing"])
 
 
 def test_options_fov_depth_range_offset():
     recs = dataset(["generic"], n=4, seed=2, fov_deg=60, depth_range=(20, 30), world_offset=1000, rounding=False)
     for r in recs:
-        assert all(_q(d) >= 20 and _q(d) <= 30 for d in r["truth"]["depths"])
+        assert all(rational(d) >= 20 and rational(d) <= 30 for d in r["truth"]["depths"])
         assert all(b[2] >= np.cos(np.radians(30)) for b in r["bearings"])
         assert max(abs(c) for p in r["world"] for c in p) > 10          # the origin moved far away
 

@@ -6,11 +6,7 @@ from p3p_classify.errors import InputError
 from p3p_classify.geometry.pose import rodrigues
 from p3p_classify.groundtruth.evaluate import evaluate, tol_key
 from p3p_classify.groundtruth.peers import rotation_from_rvec
-
-
-def _f(text):
-    num, _, den = text.partition("/")
-    return int(num) / int(den or 1) if den else float(num)
+from tests.conftest import as_float, record_truth_arrays
 
 
 def _key(bearings, world):
@@ -21,10 +17,6 @@ def _lookup(data):
     """(bearings, world) bytes -> record, so a fake solver can answer from the exact truth.  Bearings alone
     are not enough: danger-cylinder scenes of different sizes can share their bearings."""
     return {_key(r["bearings"], r["world"]): r for r in data}
-
-
-def _truth(rec):
-    return (np.array([[_f(c) for c in row] for row in rec["truth"]["R"]]), np.array([_f(c) for c in rec["truth"]["t"]]))
 
 
 def _fake(data, answer):
@@ -40,7 +32,7 @@ def _rows(rep):
 
 
 def test_truth_rounded(small):
-    rep = evaluate(small, [("truth", _fake(small, lambda r: [_truth(r)] if not r["curve"] else []))])
+    rep = evaluate(small, [("truth", _fake(small, lambda r: [record_truth_arrays(r)] if not r["curve"] else []))])
     rows = _rows(rep)
     for kind in ("generic", "danger-cylinder", "a0=0"):
         row = rows[kind]
@@ -65,7 +57,7 @@ def test_nothing(small):
 
 def test_truth_plus_a_pose_behind_the_camera(small):
     def answer(rec):
-        R, t = _truth(rec)
+        R, t = record_truth_arrays(rec)
         return [(R, t), (R, t - np.array([0, 0, 1e4]))]
     rows = _rows(evaluate([r for r in small if not r["curve"]], [("behind", _fake(small, answer))]))
     for row in rows.values():
@@ -75,7 +67,7 @@ def test_truth_plus_a_pose_behind_the_camera(small):
 
 def test_a_nan_pose(small):
     def answer(rec):
-        R, t = _truth(rec)
+        R, t = record_truth_arrays(rec)
         return [(np.full((3, 3), np.nan), t), (R, t)]
     rows = _rows(evaluate([r for r in small if not r["curve"]], [("nan", _fake(small, answer))]))
     assert all(row["nan"] == 1.0 and row["spurious"] == 1.0 and row["found"]["1e-06"] == 1.0 for row in rows.values())
@@ -83,7 +75,7 @@ def test_a_nan_pose(small):
 
 def test_a_valid_unmatched_pose(small):
     def answer(rec):
-        R, t = _truth(rec)
+        R, t = record_truth_arrays(rec)
         return [(R, t * (1 + 1e-4))]          # explains the bearings to ~1e-4 rad, 1e-4 from the truth
     rows = _rows(evaluate([r for r in small if r["kind"] == "generic"], [("off", _fake(small, answer))],
                           tols=(1e-6,), residual_tol=1e-2))
@@ -92,7 +84,7 @@ def test_a_valid_unmatched_pose(small):
 
 def test_duplicates_respect_multiplicity(small):
     def answer(rec):
-        pose = _truth(rec)
+        pose = record_truth_arrays(rec)
         return [pose, pose]
     rows = _rows(evaluate([r for r in small if not r["curve"]], [("twice", _fake(small, answer))]))
     assert rows["generic"]["duplicates"] == 1.0          # a simple true pose returned twice
@@ -102,7 +94,7 @@ def test_duplicates_respect_multiplicity(small):
 
 def test_every_exact_pose_and_the_rvec_convention(small):
     def answer(rec):
-        return [(rodrigues(np.array([[_f(c) for c in row] for row in p["R"]])), np.array([_f(c) for c in p["t"]]))
+        return [(rodrigues(np.array([[as_float(c) for c in row] for row in p["R"]])), np.array([as_float(c) for c in p["t"]]))
                 for p in rec["poses"]]
     rows = _rows(evaluate([r for r in small if not r["curve"]], [("all", _fake(small, answer))], rvec=True))
     assert all(row["recovered"] == 1.0 and row["found"]["1e-06"] == 1.0 and row["spurious"] == 0 for row in rows.values())

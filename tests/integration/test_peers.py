@@ -11,17 +11,13 @@ import pytest
 from p3p_classify.geometry.generator import generate
 from p3p_classify.geometry.scenes import scene
 from p3p_classify.geometry.pose import solve_scene
+from tests.conftest import as_float, record_truth_arrays
 
 cv2 = pytest.importorskip("cv2", reason="the peers extra (opencv-python-headless) is not installed")
 poselib = pytest.importorskip("poselib", reason="the peers extra (poselib) is not installed")
 
 TOL = 1e-9
 K = np.array([[800.0, 0, 320], [0, 800, 240], [0, 0, 1]])
-
-
-def _f(c: str) -> float:
-    num, _, den = c.partition("/")
-    return int(num) / int(den or 1)
 
 
 def _scenes(n=60, seed=7):
@@ -35,8 +31,8 @@ def _scenes(n=60, seed=7):
         # well-conditioned: physical poses well separated (no near-double solution)
         if any(np.abs(a[1] - b[1]).max() < 1e-3 for i, a in enumerate(ours) for b in ours[i + 1:]):
             continue
-        X = np.array([[_f(c) for c in P] for P in rec["world"][:3]])
-        x = np.array([[_f(c) for c in u] for u in rec["bearings"][:3]])
+        X = np.array([[as_float(c) for c in P] for P in rec["world"][:3]])
+        x = np.array([[as_float(c) for c in u] for u in rec["bearings"][:3]])
         x /= np.linalg.norm(x, axis=1, keepdims=True)
         out.append((X, x, ours, res.poses[rec["truth"]["true_index"]].numpy()))
     return out
@@ -147,8 +143,7 @@ def test_truth_rounded_is_found_on_every_kind():
 
     def rounded_truth(bearings, world):
         rec = truth[key(bearings, world)]
-        return [] if rec["curve"] else [(np.array([[_f(c) for c in row] for row in rec["truth"]["R"]]),
-                                         np.array([_f(c) for c in rec["truth"]["t"]]))]
+        return [] if rec["curve"] else [record_truth_arrays(rec)]
     rep = evaluate(data, [("truth", rounded_truth), "opencv-p3p", "opencv-ap3p", "poselib"])
     for row in rep.rows:
         if row["n"] == 0:

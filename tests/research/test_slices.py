@@ -7,6 +7,7 @@ from flint import fmpq
 from p3p_classify.engine.solve import solve_point
 from p3p_classify.research.maps import count_map
 from p3p_classify.research.slices import _real_roots_between, _univariate, parameter_slice, partition
+from tests.conftest import rational
 
 FIXED = {"p": "1/2", "q": "1/3", "r": "1/5"}
 
@@ -30,7 +31,7 @@ def test_partition_cells_have_constant_counts():
     from p3p_classify.research.families import _rational_number
     from p3p_classify.exact.algebraic import arb_interval, compare_real
     for c in cells[::5]:
-        xs, ys = (fmpq(*map(int, (v.split("/") + ["1"])[:2])) for v in c["sample"])
+        xs, ys = (rational(v) for v in c["sample"])
         # the border roots in b at a = xs that bracket the sample: count at three other points between them
         roots = sorted((z for f, _ in s.borders if _univariate(f, 1, xs).degree() > 0
                         for z in _real_roots_between(_univariate(f, 1, xs), fmpq(1, 2), fmpq(1))),

@@ -8,13 +8,13 @@ from flint import fmpq
 from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
 from p3p_classify.research.camera_maps import _exact_count, camera_map
-from tests.conftest import run_cli
+from tests.conftest import rational, run_cli
 
 TRIANGLE = [(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)]
 
 
 def _exact(O):
-    A, B, C = [tuple(fmpq(v) if not isinstance(v, str) else fmpq(*map(int, v.split("/"))) for v in P)
+    A, B, C = [tuple(rational(v) for v in P)
                for P in TRIANGLE]
     c2 = la.norm2(la.sub(B, A))
     a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
