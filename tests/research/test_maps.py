@@ -6,18 +6,23 @@ from flint import fmpq
 
 from tests.conftest import run_cli
 
-from p3p_classify import solve
+from p3p_classify.engine.classify import classify
+from p3p_classify.table.polynomials import es_polynomials
+from p3p_classify.verify.oracle import oracle_solutions
 from p3p_classify.research.maps import count_map, grid
 from p3p_classify.exact.rationals import InputError
 
 
 def test_cells_are_exact_solves():
+    # counts checked against the independent route (the map itself runs solve), components against classify
     m = count_map({"p": "1/2", "q": "3/5", "r": "-1/3"}, ("a", "1/4", 2, 4), ("b", "1/3", 2, 3), count="real")
     assert m.x_values == grid("1/4", 2, 4) and m.y_values[0] == fmpq(1, 3)
+    p, q, r = fmpq(1, 2), fmpq(3, 5), fmpq(-1, 3)
     for j, b in enumerate(m.y_values):
         for i, a in enumerate(m.x_values):
-            res = solve("1/2", "3/5", "-1/3", a, b)
-            assert m.counts[j][i] == res.n_real and m.components[j][i] == tuple(res.components)
+            sols = oracle_solutions(*es_polynomials((p, q, r, a, b)))
+            assert m.counts[j][i] == sum(x.is_real and y.is_real for x, y, _ in sols)
+            assert m.components[j][i] == tuple(classify(p, q, r, a, b).components)
 
 
 def test_curve_cells_hold_none():
