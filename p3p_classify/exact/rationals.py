@@ -59,19 +59,26 @@ def _digit_count(n: fmpz) -> str:
     return f"more than {int((bits - 1) * 0.30102999566398)}"
 
 
-def _check_size(num, den, shown: str, what: str) -> None:
-    """Refuse a value whose numerator or denominator has more than MAX_DIGITS digits (O(1) comparisons)."""
+def _check_size(num, den, shown, what: str) -> None:
+    """Refuse a value whose numerator or denominator has more than MAX_DIGITS digits (O(1) comparisons).
+    ``shown``: how the message names the value (a callable gives it only when needed)."""
     num, den = fmpz(num), fmpz(den)
     for part, n in (("numerator", num), ("denominator", den)):
         if abs(n) >= _BOUND:
+            shown = shown() if callable(shown) else shown
             raise InputError(f"too many digits: the {part} of {shown} has {_digit_count(n)} digits; {_LIMIT}{what}")
 
 
-def _written_size(shown: str, what: str, mantissa_digits: int, exponent: int) -> None:
+def _written_size(shown, what: str, mantissa_digits: int, exponent: int) -> None:
     """Refuse mantissa * 10^exponent when its numerator or denominator as written is beyond the limit,
-    before building it (1e999999999 is 11 characters but a billion-digit integer)."""
+    before building it (1e999999999 is 11 characters but a billion-digit integer).  ``shown``: the
+    value's text for a message (a callable gives it only when needed)."""
     if not mantissa_digits:
         return                                           # zero
+    if abs(exponent) <= MAX_DIGITS and mantissa_digits + max(exponent, 0) <= MAX_DIGITS \
+            and max(-exponent, 0) < MAX_DIGITS:
+        return                                           # the common case: within every limit
+    shown = shown() if callable(shown) else shown
     if abs(exponent) > MAX_DIGITS:
         raise InputError(f"exponent too large: {shown} (|exponent| > {MAX_DIGITS}); {_LIMIT}{what}")
     for part, digits in (("numerator", mantissa_digits + max(exponent, 0)), ("denominator", 1 + max(-exponent, 0))):
@@ -91,7 +98,8 @@ def _from_text(text: str, what: str) -> fmpq:
         num, den = int(m.group(1)), int(m.group(2))
         if den == 0:
             raise InputError(f"zero denominator in {_show(text)}{what}")
-        _check_size(num, abs(den), _show(stripped), what)
+        if len(stripped) > MAX_DIGITS:       # shorter text cannot hold a part of more than MAX_DIGITS digits
+            _check_size(num, abs(den), lambda: _show(stripped), what)
         return fmpq(num, den)
     m = _DECIMAL.fullmatch(stripped)
     if not m or not (m.group(2) or m.group(3)):
@@ -105,7 +113,7 @@ def _from_text(text: str, what: str) -> fmpq:
     sign, whole, frac, exp_text = m.group(1), m.group(2), m.group(3) or "", m.group(4)
     mantissa = (whole + frac).lstrip("0")
     exponent = (int(exp_text) if exp_text is not None else 0) - len(frac)     # value = mantissa * 10^exponent
-    _written_size(_show(stripped), what, len(mantissa), exponent)
+    _written_size(lambda: _show(stripped), what, len(mantissa), exponent)
     if not mantissa:
         return fmpq(0)
     num = int(sign + mantissa)
@@ -127,6 +135,8 @@ def _checked(num, den, value, what: str) -> fmpq:
 def to_rational(value, name: str | None = None) -> fmpq:
     """Return ``value`` as an exact ``fmpq``; raise :class:`InputError` with a specific reason."""
     what = f" (for {name})" if name else ""
+    if type(value) is str:           # the common case first (a str is never a boolean)
+        return _from_text(value, what)
     if isinstance(value, bool) or type(value).__name__ in ("bool_", "bool"):     # numpy.bool_ too
         raise InputError(f"a boolean is not a number{what}: {value!r}")
     if isinstance(value, fmpq):
