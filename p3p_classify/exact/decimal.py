@@ -63,14 +63,9 @@ def round_to_digits(num, den, digits: int, two_exp: int = 0):
         shift = -two_exp
     # first guess of the exponent (off by one at most); the loop corrects it
     E = floor(_log10(num) - _log10(den) - shift * _LOG10_2) - digits + 1
-    low, high = fmpz(10) ** (digits - 1), fmpz(10) ** digits
-
-    def at(E):
-        if E <= 0:
-            return _divide_rounded(num * fmpz(10) ** (-E), den, shift)
-        return _divide_rounded(num, den * fmpz(10) ** E, shift)
+    low, high = _power_of_ten(digits - 1), _power_of_ten(digits)
     while True:
-        N, exact = at(E)
+        N, exact = _scaled(num, den, shift, E)
         if N >= high:
             E += 1
         elif N < low:
@@ -78,10 +73,31 @@ def round_to_digits(num, den, digits: int, two_exp: int = 0):
         else:
             break
     if N == low:              # 10^(digits-1) may be v rounded up one exponent too coarse (0.00999.. -> 0.0100)
-        finer, finer_exact = at(E - 1)
+        finer, finer_exact = _scaled(num, den, shift, E - 1)
         if finer < high:
             return finer, E - 1, finer_exact
     return N, E, exact
+
+
+def _scaled(num: fmpz, den: fmpz, shift: int, E: int):
+    """round_half_even(num / den * 2^-shift / 10^E) and whether it is exact."""
+    if E <= 0:
+        return _divide_rounded(num * _power_of_ten(-E), den, shift)
+    return _divide_rounded(num, den * _power_of_ten(E), shift)
+
+
+_POWERS_OF_TEN: dict = {}
+_CACHED_POWERS = 4096       # exponents kept (the digit counts and exponents of everyday output)
+
+
+def _power_of_ten(k: int) -> fmpz:
+    """10^k as an fmpz, remembered for small k (every number printed needs two or three of them)."""
+    p = _POWERS_OF_TEN.get(k)
+    if p is None:
+        p = fmpz(10) ** k
+        if k < _CACHED_POWERS:
+            _POWERS_OF_TEN[k] = p
+    return p
 
 
 def format_decimal(negative: bool, coefficient: str, exponent: int) -> str:
