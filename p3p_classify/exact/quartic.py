@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from flint import acb, arb, fmpq, fmpz, fmpz_poly
+from flint import acb, arb, ctx, fmpq, fmpz, fmpz_poly
 
 from p3p_classify.errors import InternalError, PrecisionError
 from p3p_classify.exact.algebraic import AlgebraicNumber, arb_interval, factor_over_q
@@ -318,16 +318,30 @@ class CertifiedRoot(AlgebraicNumber):
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
         cand = fmpq(n, lead)                   # a root of F; it is x iff it lies in x's isolating interval
-        lo, hi = arb_interval(self._isolating)
+        old = ctx.prec
+        ctx.prec = self._prec + 16
+        try:                                   # a ball around cand decides the usual case ...
+            around = arb(n) / arb(lead)
+            if not around.overlaps(self._isolating):
+                return None
+            if self._isolating.contains(around):
+                return cand
+        finally:
+            ctx.prec = old
+        lo, hi = arb_interval(self._isolating)  # ... the exact endpoints the rest
         return cand if lo <= cand <= hi else None
 
     def _lead_times_x(self, x: arb, prec: int):
         """The integer lead * x if the ball ``x`` proposes one, False if it excludes every integer, else None."""
-        with precision(prec + 16):
+        old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
+        ctx.prec = prec + 16
+        try:
             t = x * (self._lead if self._lead is not None else arb(self._coeffs[0]))
             if not t.contains_integer():
                 return False
             return t.unique_fmpz()
+        finally:
+            ctx.prec = old
 
     def ball(self, prec: int = BASE_PREC) -> acb:
         """An enclosure with about ``prec`` bits of accuracy (refined by certified Newton steps)."""
