@@ -223,7 +223,7 @@ def exact_ball_polynomials(coeffs: tuple):
     """
     n = len(coeffs) - 1
     f = arb_poly([arb(c) for c in reversed(coeffs)])          # arb(int) is exact at any precision
-    df = arb_poly([arb(c * (n - i)) for i, c in reversed(list(enumerate(coeffs[:-1])))])
+    df = arb_poly([arb(coeffs[n - 1 - k] * (k + 1)) for k in range(n)])   # x^k: (k + 1) * coeff of x^(k+1)
     return f, df
 
 
@@ -241,7 +241,18 @@ class BallPolynomial:
         self.prec = prec
         self.f, self.df = exact_ball_polynomials(coeffs)
         self.lead = self.f[len(coeffs) - 1]
-        self.margin = arb(2) ** (16 - prec)
+        self.margin = _margin(prec)
+
+
+_MARGINS: dict = {}
+
+
+def _margin(prec: int) -> arb:
+    """2^(16 - prec), exact (a power of two), made once per precision."""
+    m = _MARGINS.get(prec)
+    if m is None:
+        m = _MARGINS[prec] = arb(2) ** (16 - prec)
+    return m
 
 
 def newton_certify(F: BallPolynomial, seed, min_steps: int = 1, max_steps: int = 12):

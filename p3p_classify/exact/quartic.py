@@ -33,13 +33,25 @@ __all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_
 def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
     """Discriminant of a x^4 + b x^3 + c x^2 + d x + e (exact integers), as (4 I^3 - J^2) / 27.
 
-    Computed with flint integers (fast multiplication: the coefficients of huge inputs have
-    10^5 bits); returned as a Python int.
+    Computed with flint integers when the coefficients are large (fast multiplication: the
+    coefficients of huge inputs have 10^5 bits), with Python ints otherwise (cheaper for small
+    ones); returned as a Python int.
     """
-    a, b, c, d, e = (fmpz(v) for v in (a, b, c, d, e))
+    a, b, c, d, e = _integers(a, b, c, d, e)
     i = 12 * a * e - 3 * b * d + c * c
     j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
     return int((4 * i * i * i - j * j) // 27)
+
+
+_SMALL = 1 << 2048      # below this size Python's integer products beat the conversion to fmpz
+
+
+def _integers(*values) -> tuple:
+    """The exact integers ``values`` in the faster representation for products: Python ints when
+    all are small, flint integers otherwise (both exact; only the speed differs)."""
+    if all(-_SMALL < v < _SMALL for v in values):
+        return tuple(int(v) for v in values)
+    return tuple(fmpz(v) for v in values)
 
 
 def real_root_count(a: int, b: int, c: int, d: int, e: int):
@@ -49,7 +61,7 @@ def real_root_count(a: int, b: int, c: int, d: int, e: int):
         return None
     if disc < 0:
         return 2
-    a, b, c, d, e = (fmpz(v) for v in (a, b, c, d, e))
+    a, b, c, d, e = _integers(a, b, c, d, e)
     P = 8 * a * c - 3 * b * b
     D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
     if P > 0 or D > 0:
@@ -158,9 +170,13 @@ def certified_real_roots(coeffs: tuple, prec: int = 160, with_poly: bool = False
     ``with_poly`` the ball polynomial (a :class:`~p3p_classify.exact.isolation.BallPolynomial`)
     comes along: ``(roots, F)``.
     """
-    with precision(prec):
+    old = ctx.prec                      # (set and restored directly: this runs once per solved point)
+    ctx.prec = prec
+    try:
         F = BallPolynomial(coeffs, prec)
         roots = real_roots_of(coeffs, F)
+    finally:
+        ctx.prec = old
     return (roots, F) if with_poly else roots
 
 
