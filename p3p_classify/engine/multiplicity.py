@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx
 
-from p3p_classify.errors import InternalError, PrecisionError
+from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
-from p3p_classify.exact.precision import BASE_PREC, precision
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import es_polynomials
 
@@ -74,9 +74,8 @@ def _which_factor(sqf, pt, t) -> int:
             hits = [m for f, m in sqf if eval_q(f, u).contains(0)]
         if len(hits) == 1:
             return hits[0]
-        prec *= 2
-        if prec > 1 << 16:
-            raise PrecisionError("the sheared resultant's factors do not separate at 2^16 bits")
+        # distinct factors separate at some finite precision: no cap unless a caller set one
+        prec = next_precision(prec, "separating the sheared resultant's factors at a singular solution")
 
 
 # ---- isolated solutions next to a curve of solutions ------------------------------------------------

@@ -11,8 +11,8 @@ from __future__ import annotations
 from flint import acb, fmpq_poly
 
 from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive
-from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
-from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, precision, working_precision
+from p3p_classify.exact.decimal import digits_of_balls, rational_digits
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 
 __all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
@@ -159,7 +159,7 @@ class Point:
             mine, theirs = sb.overlaps(yb), sb.overlaps(other)
             if mine != theirs:
                 return mine
-            prec *= 2
+            prec = next_precision(prec, "telling the two roots of a quadratic y apart")
 
     def sign(self, E: list[fmpq_poly]) -> int:
         """Exact sign of a real polynomial E at a real point: ball first, exact zero test if needed."""
@@ -177,7 +177,7 @@ class Point:
                 if self.is_zero(E):
                     return 0
                 checked_zero = True
-            prec *= 2
+            prec = next_precision(prec, "the sign of a polynomial at a solution")
 
     def same_as(self, other: "Point") -> bool:
         """Exactly: is ``other`` the same solution?"""
@@ -204,17 +204,9 @@ def _lin_digits(point: Point, n: int) -> str:
         return rational_digits(point.y_of_x(point.x.rational), n)
     if point.y_of_x.degree() <= 0:          # y rational although x is not
         return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
-    prec = working_precision(n)
-    while True:
-        _, yb = point.balls(prec)
-        yr = yb.real
-        if yr.is_exact() and yr == 0:
-            return point.y.digits(n)
-        if yr.rel_accuracy_bits() >= accuracy_bits(n):
-            return ball_to_decimal(yr, n)
-        prec *= 2
-        if prec > 1 << 14:   # y = 0 exactly with x irrational: defer to the exact number
-            return point.y.digits(n)
+    if point.is_zero([fmpq_poly([0]), fmpq_poly([1])]):   # decided exactly: a ball of 0 never gets tight
+        return "0"
+    return digits_of_balls(lambda prec: point.balls(prec)[1].real, n, what=f"{n} digits of a solution's y")
 
 
 class CertifiedPoint(Point):

@@ -18,10 +18,10 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.errors import InputError, InternalError, PrecisionError
+from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
-from p3p_classify.exact.precision import accuracy_bits, precision, working_precision
+from p3p_classify.exact.precision import accuracy_bits, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
@@ -155,9 +155,10 @@ class SolveResult:
                 vals = (xr * z, yr * z, z)
             if all(zr or (v.is_finite() and v.rel_accuracy_bits() > need) for v, zr in zip(vals, zero)):
                 return tuple("0" if zr else ball_to_decimal(v, digits) for v, zr in zip(vals, zero))
-            prec *= 2
-            if prec > 1 << 20:
-                raise PrecisionError(f"distances: {digits} digits not reached at 2^20 bits")
+            # grow by the worst shortfall (doubling while a ball is not even finite); no cap unless one is set
+            have = None if not all(zr or v.is_finite() for v, zr in zip(vals, zero)) else \
+                min(v.rel_accuracy_bits() for v, zr in zip(vals, zero) if not zr)
+            prec = next_precision(prec, f"{digits} digits of the distances X, Y, Z", have, need + 1)
 
     def __repr__(self) -> str:
         return (f"SolveResult(params={self.params}, components={self.components}, sets={self.triangular_sets}, "

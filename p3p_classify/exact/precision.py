@@ -33,12 +33,16 @@ from flint import ctx
 
 from p3p_classify.errors import PrecisionError
 
-__all__ = ["BASE_PREC", "GUARD_BITS", "WORKING_MARGIN", "bits_for_digits", "accuracy_bits", "working_precision",
+__all__ = ["BASE_PREC", "SEPARATION_PREC", "GUARD_BITS", "WORKING_MARGIN", "bits_for_digits",
+           "accuracy_bits", "working_precision",
            "next_precision", "check_precision", "set_precision_cap", "get_precision_cap", "precision_cap",
            "precision"]
 
 #: Precision of a first look at a number (isolating balls, signs of balls that exclude 0).
 BASE_PREC = 64
+#: Precision at which balls of measured data that still overlap are taken as not separable: an
+#: answer (e.g. "the fourth point cannot disambiguate"), not an error.
+SEPARATION_PREC = 4096
 #: Relative accuracy, beyond the digits shown, that a ball needs before its midpoint is printed.
 GUARD_BITS = 8
 #: Extra working bits on top of the accuracy a result needs (rounding in the last operations).

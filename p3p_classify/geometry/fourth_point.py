@@ -13,7 +13,8 @@
 2. **Residuals.**  Without an exact match (measured data) the angle between R D + t
    and d is computed for every pose in certified ball arithmetic (the poses recomputed at
    each working precision); the smallest is selected once its ball separates from the others.  Two exact matches, or residuals
-   that do not separate at 2^-MAX_PREC, mean D cannot disambiguate: ``selected`` is None.
+   that do not separate at 2^-MAX_PREC (the policy's SEPARATION_PREC), mean D cannot disambiguate:
+   ``selected`` is None.  A precision cap below it (set_precision_cap) raises PrecisionError instead.
 """
 from __future__ import annotations
 
@@ -21,7 +22,7 @@ from flint import arb, fmpq
 
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.decimal import ball_to_decimal
-from p3p_classify.exact.precision import precision
+from p3p_classify.exact.precision import BASE_PREC, SEPARATION_PREC, next_precision, precision
 from p3p_classify.geometry.scenes import Scene
 from p3p_classify.exact.bivariate import in_y
 from p3p_classify.table.polynomials import XY
@@ -29,7 +30,7 @@ from p3p_classify.table.formulas import v_value
 
 __all__ = ["select", "MAX_PREC"]
 
-MAX_PREC = 4096
+MAX_PREC = SEPARATION_PREC   # kept under this name: callers and reports refer to it
 
 
 def _exact_match_rational(pose, d) -> bool:
@@ -131,7 +132,7 @@ def select(s: Scene, poses: list, pose_at) -> tuple[int | None, dict]:
         report.update(method="exact", ambiguous=True,
                       reason=f"D is explained exactly by poses {matches}: it cannot disambiguate")
         return None, report
-    prec = 128
+    prec = 2 * BASE_PREC
     while True:
         res = [_residual(_prediction(s, pose, prec, pose_at), d, prec) for pose in poses]
         order = sorted(range(len(res)), key=lambda i: res[i].mid())
@@ -139,7 +140,7 @@ def select(s: Scene, poses: list, pose_at) -> tuple[int | None, dict]:
         separated = all(res[best] < res[j] for j in order[1:])
         if separated or prec >= MAX_PREC:
             break
-        prec *= 2
+        prec = min(next_precision(prec, "separating the fourth point's residuals"), MAX_PREC)
     report.update(method="residual", residuals_rad=[ball_to_decimal(v, 6) for v in res])
     if not separated:
         report.update(ambiguous=True, reason=f"the smallest residuals do not separate at 2^-{MAX_PREC}: "

@@ -29,7 +29,8 @@ from p3p_classify.errors import InternalError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real, factor_over_q, primitive, select_root
 from p3p_classify.exact.decimal import ball_to_decimal, rational_digits
-from p3p_classify.exact.precision import BASE_PREC, precision, working_precision
+from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, bits_for_digits, next_precision, precision, \
+    working_precision
 from p3p_classify.geometry.fourth_point import select
 from p3p_classify.geometry.scenes import Scene, rational_sqrt
 from p3p_classify.engine.solve import SolveResult, solve_point
@@ -54,8 +55,10 @@ def _tight(values, digits: int) -> bool:
             continue
         if not v.is_finite():
             return False
-        mag = abs(v.mid()) if not v.mid() == 0 else arb(1)
-        if not v.rad() < mag * arb(10) ** (-digits - 3) and not v.rad() < arb(10) ** (-digits - 3):
+        # the shared rule for printing a midpoint (accuracy_bits), or, for a value near 0, an absolute
+        # radius below 10^-(digits+3) (what _decimal prints as 0E-(digits+3))
+        if v.rel_accuracy_bits() < accuracy_bits(digits) and \
+                not v.rad() < arb(2) ** -bits_for_digits(digits + 3):
             return False
     return True
 
@@ -217,7 +220,7 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
             values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
             if _tight(values, digits):
                 break
-            prec *= 2
+            prec = next_precision(prec, f"a pose with {digits} correct digits")
         out.append(pose)
     out.sort(key=cmp_to_key(lambda u, v: _compare_poses(s, u, v)))
     return out
