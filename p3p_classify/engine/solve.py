@@ -21,7 +21,7 @@ from p3p_classify.engine.points import CertifiedPoint, Curve, Point
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
-from p3p_classify.exact.precision import accuracy_bits, next_precision, precision, working_precision
+from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
@@ -146,7 +146,8 @@ class SolveResult:
             raise InputError("v = x^2 + y^2 - r x y <= 0 at this solution: X, Y, Z are not real")
         need = accuracy_bits(digits)
         zero = [pt.x.sign() == 0, pt.sign([fmpq_poly([0]), fmpq_poly([1])]) == 0, False]
-        prec = working_precision(digits)
+        what = f"{digits} digits of the distances X, Y, Z"
+        prec = check_precision(working_precision(digits), what)
         while True:
             xb, yb = pt.balls(prec)
             with precision(prec + 16):
@@ -158,7 +159,7 @@ class SolveResult:
             # grow by the worst shortfall (doubling while a ball is not even finite); no cap unless one is set
             have = None if not all(zr or v.is_finite() for v, zr in zip(vals, zero)) else \
                 min(v.rel_accuracy_bits() for v, zr in zip(vals, zero) if not zr)
-            prec = next_precision(prec, f"{digits} digits of the distances X, Y, Z", have, need + 1)
+            prec = next_precision(prec, what, have, need + 1)
 
     def __repr__(self) -> str:
         return (f"SolveResult(params={self.params}, components={self.components}, sets={self.triangular_sets}, "

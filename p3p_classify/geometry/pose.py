@@ -29,8 +29,8 @@ from p3p_classify.errors import InternalError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real, factor_over_q, primitive, select_root
 from p3p_classify.exact.decimal import ball_to_decimal, rational_digits
-from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, bits_for_digits, next_precision, precision, \
-    working_precision
+from p3p_classify.exact.precision import (BASE_PREC, accuracy_bits, bits_for_digits, check_precision, next_precision,
+                                         precision, working_precision)
 from p3p_classify.geometry.fourth_point import select
 from p3p_classify.geometry.scenes import Scene, rational_sqrt
 from p3p_classify.engine.solve import SolveResult, solve_point
@@ -214,7 +214,7 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
     out = []
     for pt in result.solutions:
         points = _exact_points(s, pt)
-        prec = working_precision(digits, margin=64)
+        prec = check_precision(working_precision(digits, margin=64), f"a pose with {digits} correct digits")
         while True:
             pose = _pose_at(s, pt, prec, points)
             values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)

@@ -309,3 +309,14 @@ def test_verify_also_checks_isolated_solutions_next_to_a_curve():
     res.points = []
     with pytest.raises(OracleMismatch):
         check_against_oracle(res)
+
+
+def test_distances_follow_the_precision_policy():
+    # no built-in cap any more (was 2^20 bits): 400 digits are just computed; a caller's cap is a PrecisionError
+    from p3p_classify.errors import PrecisionError
+    from p3p_classify.exact.precision import precision_cap
+    res = solve(0, "1/2", 0, "1/3", "2/3")
+    X, Y, Z = res.distances(res.solutions[0], 400)
+    assert Z.startswith("0.210818510677891955") and len(Z.replace("0.", "", 1)) == 400
+    with precision_cap(128), pytest.raises(PrecisionError, match="digits of the distances"):
+        res.distances(res.solutions[0], 30)

@@ -359,3 +359,30 @@ def test_a_pose_with_its_camera_at_D_does_not_explain_D():
     res = solve_scene(scene([[0, 0, 4], [3, 0, 4], [0, 3, 4], [0, 0, 0]], [[0, 0, 1], [3, 0, 4], [0, 3, 4], [1, 2, 3]]))
     assert res.selection["method"] == "residual" and res.selection["residuals_rad"][2].startswith("3.14159")
     assert res.selected != 2
+
+
+def test_equal_residuals_stop_at_the_policy_separation_precision_or_a_set_cap():
+    # not separating at SEPARATION_PREC is an answer (ambiguity); a caller's lower cap is a PrecisionError
+    from p3p_classify.errors import PrecisionError
+    from p3p_classify.exact.precision import SEPARATION_PREC, precision_cap
+    from p3p_classify.geometry.fourth_point import MAX_PREC
+    from p3p_classify.geometry.scenes import unit_from_stereo
+    uB, uC = unit_from_stereo(fmpq(1, 5), fmpq(1, 6)), unit_from_stereo(fmpq(1, 5), fmpq(-1, 6))
+    s = scene([[0, 0, 0], [1, 1, 0], [1, -1, 0], [5, 0, 1]], [[0, 0, 1], uB, uC, [1, 0, 7]])
+    assert MAX_PREC == SEPARATION_PREC
+    res = solve_scene(s)
+    assert res.selected is None and f"2^-{SEPARATION_PREC}" in res.selection["reason"]
+    with precision_cap(1024), pytest.raises(PrecisionError, match="fourth point's residuals"):
+        solve_scene(s)
+
+
+def test_tight_uses_the_shared_digit_rules():
+    from flint import arb
+    from p3p_classify.exact.precision import accuracy_bits, bits_for_digits
+    from p3p_classify.geometry.pose import _tight
+    need = accuracy_bits(10)
+    assert _tight([arb(3, arb(3) * arb(2) ** -(need + 2))], 10)          # relative accuracy >= accuracy_bits
+    assert not _tight([arb(3, arb(3) * arb(2) ** -(need - 2))], 10)
+    tiny = arb(2) ** -bits_for_digits(13)
+    assert _tight([arb(0, tiny / 2)], 10) and not _tight([arb(0, tiny * 2)], 10)   # near 0: absolute 10^-13
+    assert not _tight([arb("inf")], 10) and _tight([fmpq(1, 3)], 10)

@@ -1,0 +1,30 @@
+"""Solutions as exact points: digits of y = h(x) through the shared precision policy."""
+from decimal import Decimal, getcontext
+
+import pytest
+from flint import fmpq_poly
+
+from p3p_classify.engine.points import Point, _lin_digits
+from p3p_classify.errors import PrecisionError
+from p3p_classify.exact.algebraic import roots_of
+from p3p_classify.exact.precision import precision_cap
+
+
+def _sqrt2_point(y_of_x):
+    phi = fmpq_poly([-2, 0, 1])
+    x = roots_of(phi)[1]                      # +sqrt(2)
+    return Point(x, phi, y_of_x=y_of_x)
+
+
+def test_y_of_x_digits_refine_without_a_cap():
+    # y = x^3 - 3x = -sqrt(2) at x = sqrt(2): 300 digits (the old loop gave up at 2^14 bits)
+    getcontext().prec = 320
+    want = -Decimal(2).sqrt()
+    _, ys = _sqrt2_point(fmpq_poly([0, -3, 0, 1]) % fmpq_poly([-2, 0, 1])).digits(300)
+    assert abs(Decimal(ys) - want) < Decimal(10) ** -298
+
+
+def test_y_of_x_digits_honour_a_set_cap():
+    pt = _sqrt2_point(fmpq_poly([0, -1]))
+    with precision_cap(200), pytest.raises(PrecisionError, match="digits of a solution"):
+        _lin_digits(pt, 100)           # y alone (x's own digits raise first in pt.digits)
