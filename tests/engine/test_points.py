@@ -1,13 +1,26 @@
-"""Solutions as exact points: digits of y = h(x) through the shared precision policy."""
+"""Solution points: printed digits of irrational coordinates; y = h(x) digits through the shared precision policy."""
 from decimal import Decimal, getcontext
 
 import pytest
-from flint import fmpq_poly
+from flint import fmpq, fmpq_poly
 
+from p3p_classify.engine.solve import solve
 from p3p_classify.engine.points import Point, _lin_digits
 from p3p_classify.errors import PrecisionError
 from p3p_classify.exact.algebraic import roots_of
 from p3p_classify.exact.precision import precision_cap
+
+
+def test_irrational_digits_are_padded_to_the_requested_significant_digits():
+    # y = 9.25 + O(1e-58) is irrational; its 144-bit ball has the midpoint 9.25 exactly, which
+    # was printed as "9.25" (reads as the exact rational)
+    params = (fmpq(-21, 2), fmpq(-2), fmpq(19, 3), fmpq(2939, 1369),
+              fmpq(16 * 10 ** 60 + 1369, 1369 * 10 ** 60))
+    res = solve(*params)
+    pt = res.solutions[0]
+    assert pt.y_rational() is None
+    assert pt.digits(30)[1] == "9.25000000000000000000000000000"
+    assert res.solutions[0].digits(5)[1] == "9.2500"
 
 
 def _sqrt2_point(y_of_x):
