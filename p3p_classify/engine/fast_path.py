@@ -30,7 +30,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from math import gcd
 
-from flint import acb, arb, arb_poly, ctx
+from flint import acb, arb, arb_poly, ctx, fmpz_poly
 
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
 from p3p_classify.engine.physical import ball_physical
@@ -140,8 +140,12 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
     coeffs = list(mb.pick_quartic(values.ints))
     for i, k in mb.padded:
         coeffs[i] *= den if k == 1 else den ** k
-    g = gcd(*coeffs)
-    coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
+    if isinstance(den, int):
+        g = gcd(*coeffs)
+        coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
+    else:       # huge heights come as flint integers (fast gcd and division), the quartic wants ints
+        g = fmpz_poly(coeffs).content()
+        coeffs = tuple([int(c // g) for c in coeffs])
     if coeffs[0] == 0:
         return None
     # h = h1(x) y + h0(x): y = -h0(x) / h1(x) (exact fmpq coefficients, constant first)

@@ -266,14 +266,29 @@ class IntegerEvaluator:
         return got
 
     def evaluate(self, params):
-        """(den, integer values) at a point (p, q, r, a, b) of fmpq."""
+        """(den, integer values) at a point (p, q, r, a, b) of fmpq.
+
+        Small heights run on Python ints (cheaper per operation); from :data:`FLINT_FROM_BITS` bits of
+        denominators on, on flint integers (``fmpz``, asymptotically fast multiplication), and the
+        values are then ``fmpz`` -- same arithmetic, comparisons and ``int()`` as Python ints.
+        """
         v0, v1, v2, v3, v4 = params
-        d0, d1, d2, d3, d4 = int(v0.q), int(v1.q), int(v2.q), int(v3.q), int(v4.q)
+        d0, d1, d2, d3, d4 = v0.q, v1.q, v2.q, v3.q, v4.q
+        if d0.bit_length() + d1.bit_length() + d2.bit_length() + d3.bit_length() + d4.bit_length() \
+                >= FLINT_FROM_BITS:
+            den = d0.lcm(d1).lcm(d2).lcm(d3).lcm(d4)
+            return den, self._evaluate(v0.p * (den // d0), v1.p * (den // d1), v2.p * (den // d2),
+                                       v3.p * (den // d3), v4.p * (den // d4), den)
+        d0, d1, d2, d3, d4 = int(d0), int(d1), int(d2), int(d3), int(d4)
         den = _lcm(d0, d1, d2, d3, d4)
         return den, self._evaluate(int(v0.p) * (den // d0), int(v1.p) * (den // d1), int(v2.p) * (den // d2),
                                    int(v3.p) * (den // d3), int(v4.p) * (den // d4), den)
 
 
+#: total bits of the five denominators from which :meth:`IntegerEvaluator.evaluate` computes with
+#: flint integers: measured crossover of the table's conditions (Python ints win below ~180 bits of
+#: the common denominator, flint is 2.7x faster at 500 bits and 10x at 65000)
+FLINT_FROM_BITS = 192
 
 
 @lru_cache(maxsize=None)
