@@ -1,0 +1,37 @@
+"""Classification (engine.classify) and the solve through it at huge heights."""
+import random
+
+from flint import fmpq
+
+from p3p_classify.engine.classify import applying_sets, classify_point
+from p3p_classify.engine.solve import FAST_ROUTE, solve_point
+from p3p_classify.table.decomposition import CONDITIONS
+from p3p_classify.table.polynomials import condition_value
+
+
+def _rational(rng, bits, lo, hi):
+    d = rng.randrange(2 ** (bits - 1), 2 ** bits)
+    return fmpq(rng.randrange(lo * d // 10, hi * d // 10), d)
+
+
+def test_zero_conditions_are_found_at_huge_heights():
+    rng = random.Random(5)
+    p = _rational(rng, 3000, -15, 15)
+    params = (p, _rational(rng, 3000, -15, 15), p, _rational(rng, 3000, 1, 30), _rational(rng, 3000, 1, 30))
+    cls = classify_point(params)
+    exact = {c: condition_value(c, params) for c in CONDITIONS}
+    assert exact["pmr"] == 0 and "pmr" in cls.vanishing
+    assert cls.sets == [ts.name for ts in applying_sets(exact)]
+    assert all(cls.values[c] == exact[c] for c in CONDITIONS)
+
+
+def test_solution_through_a_known_rational_point_at_4096_bits():
+    # the instance maker of benchmarks/bench_digits.py: a, b chosen so that (x, y) solves ES
+    rng = random.Random(7)
+    p, q, r = (_rational(rng, 4096, -15, 15) for _ in range(3))
+    x, y = _rational(rng, 4096, 2, 30), _rational(rng, 4096, 2, 30)
+    v = x * x + y * y - x * y * r
+    params = (p, q, r, (y * y + 1 - y * p) / v, (x * x + 1 - x * q) / v)
+    res = solve_point(params)
+    assert res.route == FAST_ROUTE
+    assert any(pt.x.rational == x and pt.y_rational() == y for pt in res.real_solutions)
