@@ -53,7 +53,8 @@ _EVALUATOR = None
 class ConditionValues(Mapping):
     """Exact values of the named conditions at one point: ``values[name]`` is an fmpq.
 
-    Holds the integers ``den^deg * value`` from the compiled evaluator; fmpq values are made on access.
+    Holds the integers ``den^deg * value`` from the compiled evaluator (Python ints, or flint
+    ``fmpz`` at huge heights: same arithmetic and comparisons); fmpq values are made on access.
     """
 
     __slots__ = ("den", "ints", "_ev")
