@@ -54,7 +54,7 @@ def _border_list(slice_) -> list:
 
 
 def cmd_map(ns) -> int:
-    from p3p_classify.cli.research import check_output_path, progress_bar, save_figure, write_text
+    from p3p_classify.cli.research import check_output_path, progress_bar, save_figure, use_file_backend, write_text
     from p3p_classify.errors import P3PError, exit_code
     from p3p_classify.research.maps import count_map
     try:
@@ -86,6 +86,7 @@ def cmd_map(ns) -> int:
         write_text(ns.output, m.to_csv())
         if ns.png:
             from p3p_classify.research.slices import plot_borders
+            use_file_backend()
             ax = m.plot()
             plot_borders(slice_, ax, (m.x_values[0], m.x_values[-1]), (m.y_values[0], m.y_values[-1]))
             save_figure(ax.figure, ns.png)

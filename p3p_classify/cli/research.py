@@ -41,6 +41,19 @@ def write_text(path: str, text: str) -> None:
         raise InputError(f"cannot write {'stdout' if path == '-' else repr(path)}: {e.strerror or e}") from None
 
 
+def use_file_backend() -> None:
+    """Pick matplotlib's non-interactive Agg backend: the CLI only writes PNG files.
+
+    Only the command line does this; the plot functions of :mod:`p3p_classify.research` keep the
+    caller's backend (a notebook's inline display).  Call it before the first pyplot import.
+    """
+    try:
+        import matplotlib
+    except ImportError:
+        raise ImportError("plotting needs matplotlib: pip install 'p3p_classify[plot]'") from None
+    matplotlib.use("Agg")
+
+
 def save_figure(fig, path: str) -> None:
     try:
         fig.savefig(path, dpi=120, bbox_inches="tight")
@@ -104,6 +117,7 @@ def cmd_family(ns) -> int:
             write_text("-", _family_text(fam, ns.digits))
         if ns.png:
             from p3p_classify.research.families import plot_family
+            use_file_backend()
             ax = plot_family(fam)
             save_figure(ax.figure, ns.png)
     except (P3PError, ImportError) as e:
@@ -153,6 +167,7 @@ def cmd_camera_map(ns) -> int:
         write_text(ns.output, m.to_csv())
         if ns.png:
             from p3p_classify.research.slices import camera_slice, plot_borders
+            use_file_backend()
             ax = m.plot()
             plot_borders(camera_slice(m.points, m.plane), ax, (m.u_values[0], m.u_values[-1]),
                          (m.v_values[0], m.v_values[-1]))

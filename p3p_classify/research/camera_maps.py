@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from math import gcd, lcm
+from numbers import Integral
 
 from flint import arb, fmpq, fmpq_poly
 
@@ -32,10 +33,44 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.algebraic import certified_real_roots, precision
 from p3p_classify.exact.rationals import to_rational
 
-__all__ = ["camera_map", "CameraMap", "parse_plane", "MAX_CELLS"]
+__all__ = ["camera_map", "CameraMap", "parse_plane", "world_triangle", "rational_plane", "MAX_CELLS"]
 
 MAX_CELLS = 1_000_000
 PREC = 160
+
+
+def world_triangle(points) -> list[tuple]:
+    """The world points A, B, C as exact rational 3-vectors (anything :func:`to_rational` reads).
+
+    Raises InputError for bad numbers or shapes, GeometryError when A, B, C span no triangle.
+
+    >>> world_triangle([(1, 0, 0), ("-3/5", "4/5", 0), (-0.5, "-0.8", "0")])[2]
+    (-1/2, -4/5, 0)
+    """
+    try:
+        pts = [tuple(to_rational(c, "world coordinate") for c in P) for P in points]
+    except TypeError:                       # not iterable: a number where a point belongs
+        raise InputError("give three world points A, B, C with three coordinates each") from None
+    if len(pts) != 3 or any(len(P) != 3 for P in pts):
+        raise InputError("give three world points A, B, C with three coordinates each")
+    if la.cross(la.sub(pts[1], pts[0]), la.sub(pts[2], pts[0])) == (0, 0, 0):
+        raise GeometryError("A, B and C are collinear (or coincide): no triangle")
+    return pts
+
+
+def rational_plane(plane, points) -> tuple:
+    """(origin, e1, e2) exactly: ``plane`` is text for :func:`parse_plane` or three 3-vectors of numbers."""
+    if isinstance(plane, str):
+        return parse_plane(plane, points)
+    try:
+        vecs = [tuple(to_rational(c, "plane") for c in vec) for vec in plane]
+    except TypeError:
+        vecs = []
+    if len(vecs) != 3 or any(len(v) != 3 for v in vecs):
+        raise InputError("the plane is text ('z=H', 'triangle', ...) or (origin, e1, e2), three 3-vectors")
+    if la.cross(vecs[1], vecs[2]) == (0, 0, 0):
+        raise InputError("the two plane directions are parallel (or zero): they span no plane")
+    return tuple(vecs)
 
 
 def parse_plane(text: str, points) -> tuple:
@@ -86,9 +121,7 @@ class CameraMap:
 
     def plot(self, ax=None):
         """The map with the triangle's projection and the trace of the danger cylinder (matplotlib)."""
-        try:
-            import matplotlib
-            matplotlib.use("Agg")
+        try:                                # the backend is the caller's: inline in a notebook, Agg in the CLI
             import matplotlib.pyplot as plt
             from matplotlib.colors import BoundaryNorm, ListedColormap
         except ImportError:
@@ -244,20 +277,16 @@ def camera_map(points, plane, u_range, v_range, n: int, workers: int = 1, progre
     """
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.maps import grid
-    pts = [tuple(to_rational(c, "world coordinate") for c in P) for P in points]
-    if len(pts) != 3 or any(len(P) != 3 for P in pts):
-        raise InputError("give three world points A, B, C with three coordinates each")
-    if la.cross(la.sub(pts[1], pts[0]), la.sub(pts[2], pts[0])) == (0, 0, 0):
-        raise GeometryError("A, B and C are collinear (or coincide): no triangle")
+    pts = world_triangle(points)
+    if isinstance(n, bool) or not isinstance(n, Integral):
+        raise InputError(f"the grid size n must be an integer, got {n!r}")
+    n = int(n)
     if n < 2:
         raise InputError(f"a grid needs at least 2 points per side, got {n}")
     if n * n > MAX_CELLS:
         raise InputError(f"a {n} x {n} grid has {n * n} cells, more than {MAX_CELLS}; "
                          "split the range into several maps")
-    pl = parse_plane(plane, pts) if isinstance(plane, str) else tuple(
-        tuple(to_rational(c, "plane") for c in vec) for vec in plane)
-    if la.cross(pl[1], pl[2]) == (0, 0, 0):
-        raise InputError("the two plane directions are parallel (or zero): they span no plane")
+    pl = rational_plane(plane, pts)
     u0, u1 = (to_rational(v, "u range") for v in u_range)
     v0, v1 = (to_rational(v, "v range") for v in v_range)
     if not (u0 < u1 and v0 < v1):

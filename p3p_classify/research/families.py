@@ -394,6 +394,26 @@ def _gap_rational(left: AlgebraicNumber, right: AlgebraicNumber) -> fmpq:
         prec *= 2
 
 
+def _expressions(items, names) -> list:
+    """Expressions in t from a list: RationalFunction as is, text parsed, a number read exactly
+    (:func:`to_rational`: a float is its binary value, not its shortest decimal)."""
+    try:
+        items = list(items)
+    except TypeError:
+        raise InputError(f"give {len(names)} expressions in t ({', '.join(names)}) as text or a list") from None
+    if len(items) != len(names):
+        raise InputError(f"expected {len(names)} expressions in t ({', '.join(names)}), got {len(items)}")
+    out = []
+    for f, n in zip(items, names):
+        if isinstance(f, RationalFunction):
+            out.append(f)
+        elif isinstance(f, str):
+            out.append(parse_expression(f, f"expression for {n}"))
+        else:
+            out.append(RationalFunction(fmpq_poly([to_rational(f, n)])))
+    return out
+
+
 def family(params: str | list | None = None, *, points=None, camera: str | list | None = None,
            lo=None, hi=None, progress=None) -> Family:
     """Classify a one-parameter family exactly (see the module docstring).
@@ -412,9 +432,7 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
         raise InputError(f"the range must have LO < HI, got {lo} >= {hi}")
     identically_zero: list = []
     if params is not None:
-        fns = parse_family(params) if isinstance(params, str) else [
-            f if isinstance(f, RationalFunction) else parse_expression(str(f), f"expression for {n}")
-            for f, n in zip(params, PARAMETERS)]
+        fns = parse_family(params) if isinstance(params, str) else _expressions(params, PARAMETERS)
         if len(fns) != 5:
             raise InputError("a parameter family needs five expressions (p, q, r, a, b)")
         if all(f.is_constant for f in fns):
@@ -428,11 +446,10 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
     else:
         if points is None:
             raise InputError("a camera path needs the world points A, B, C")
-        pts = [tuple(to_rational(v, "world coordinate") for v in P) for P in points]
-        if len(pts) != 3 or any(len(P) != 3 for P in pts):
-            raise InputError("give three world points A, B, C with three coordinates each")
-        fns = parse_family(camera, 3, ("X", "Y", "Z")) if isinstance(camera, str) else [
-            f if isinstance(f, RationalFunction) else parse_expression(str(f), "camera coordinate") for f in camera]
+        from p3p_classify.research.camera_maps import world_triangle
+        pts = world_triangle(points)
+        fns = parse_family(camera, 3, ("X", "Y", "Z")) if isinstance(camera, str) else _expressions(
+            camera, ("camera X", "camera Y", "camera Z"))
         if all(f.is_constant for f in fns):
             raise InputError("the family is constant: the camera does not move")
         system = _camera_system(pts, fns)
@@ -566,9 +583,7 @@ def plot_family(fam: Family, ax=None):
 
     Each open interval is a flat segment, each critical value a dot at its own count.
     """
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
+    try:                                    # the backend is the caller's: inline in a notebook, Agg in the CLI
         import matplotlib.pyplot as plt
     except ImportError:
         raise ImportError("plotting needs matplotlib: pip install 'p3p_classify[plot]'") from None

@@ -71,3 +71,53 @@ def test_cli_csv(tmp_path):
     res = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=1", "--range",
                   "-1", "1", "-1", "1", "--n", "4", "-o", "/nonexistent/m.csv")
     assert res.returncode == 2 and "does not exist" in res.stderr
+
+
+# ---- numbers of every kind; the caller's matplotlib backend ------------------------------------------
+
+def test_camera_map_reads_numbers_of_every_kind_exactly():
+    from decimal import Decimal
+    from fractions import Fraction
+    import numpy as np
+    text = camera_map(TRIANGLE, "z=1", ("-2", "2"), ("-2", "2"), 4)
+    mixed = camera_map([(1, 0, 0), (-0.6 + 0, Decimal("0.8"), 0), (Fraction(-3, 5), "-4/5", fmpq(0))],
+                       ((0, 0, "1"), (1.0, 0, 0), (0, Fraction(1), 0)), (-2, 2.0), (Decimal(-2), "2"), np.int64(4))
+    # -0.6 as a double is not -3/5: the second point moves, so only compare the grid and the statuses' kinds
+    assert mixed.u_values == text.u_values and mixed.v_values == text.v_values
+    exact = camera_map([(1, 0, 0), (Fraction(-3, 5), Decimal("0.8"), 0), ("-3/5", "-4/5", fmpq(0))],
+                       ((0, 0, "1"), (1.0, 0, 0), (0, Fraction(1), 0)), (-2, 2.0), (Decimal(-2), "2"), 4)
+    assert exact.rows == text.rows
+
+
+@pytest.mark.parametrize("args, match", [
+    ((TRIANGLE, "z=1", ("a", 1), (0, 1), 3), "not a number"),
+    ((TRIANGLE, ((0, 0, 1), (1, 0, 0)), (0, 1), (0, 1), 3), "three 3-vectors"),
+    ((TRIANGLE, "z=1", (0, 1), (0, 1), "3"), "must be an integer"),
+    (([(1, 0, 0), (0, 1, 0)], "z=1", (0, 1), (0, 1), 3), "three world points"),
+])
+def test_camera_map_bad_values_are_input_errors(args, match):
+    with pytest.raises(InputError, match=match):
+        camera_map(*args)
+
+
+def test_camera_map_plot_keeps_the_callers_backend():
+    """A notebook's inline backend must survive CameraMap.plot: run under the svg backend and check it stays."""
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    import subprocess
+    import sys
+    code = ("import matplotlib; matplotlib.use('svg')\n"
+            "from p3p_classify.research.camera_maps import camera_map\n"
+            f"camera_map({TRIANGLE!r}, 'z=1', (-2, 2), (-2, 2), 3).plot()\n"
+            "print(matplotlib.get_backend())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "svg"
+
+
+def test_camera_map_png_from_the_cli(tmp_path):
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    png = tmp_path / "m.png"
+    r = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=1",
+                "--range", "-2", "2", "-2", "2", "--n", "4", "--png", str(png), "-o", str(tmp_path / "m.csv"))
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -199,3 +199,57 @@ def test_family_system_counts_agree_with_the_engine(text):
             continue
         assert (got["n_physical"], got["n_real"], got["n_complex"]) == \
             (len(res.solutions), res.n_real, res.n_complex), (text, str(t))
+
+
+# ---- numbers of every kind the library reads; the caller's matplotlib backend ----------------------
+
+def test_family_reads_numbers_of_every_kind_exactly():
+    from decimal import Decimal
+    from fractions import Fraction
+    by_text = family("t,1/2,1/2,1,1")
+    by_numbers = family(["t", Fraction(1, 2), Decimal("0.5"), fmpq(1), 1.0])
+    assert by_numbers.to_dict() == by_text.to_dict()
+    cam = family(points=[(1, 0, 0), ("-3/5", "4/5", 0), (Fraction(-3, 5), Decimal("-0.8"), 0.0)],
+                 camera=["t", 0, fmpq(1)])
+    assert cam.to_dict() == family(points=[(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)],
+                                   camera="t,0,1").to_dict()
+
+
+def test_family_float_is_its_binary_value():
+    fam = family(["t", 0.1, "1/2", 1, 1])
+    assert "3602879701896397/36028797018963968" in fam.description   # 0.1 as a double, not 1/10
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"params": ["t", 1]}, "expected 5 expressions"),
+    ({"params": ["t", 1, 1, 1, float("nan")]}, "not a finite number"),
+    ({"params": ["t", 1, 1, True, 1]}, "boolean"),
+    ({"points": [(1, 0, 0), (0, "x", 0), (0, 0, 1)], "camera": "t,0,1"}, "not a number"),
+    ({"points": [(1, 0, 0), (0, 1, 0)], "camera": "t,0,1"}, "three world points"),
+    ({"points": [(1, 0, 0), (0, 1, 0), (0, 0, 1)], "camera": ["t", 0]}, "expected 3 expressions"),
+])
+def test_family_bad_values_are_input_errors(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        family(**kwargs)
+
+
+def test_plot_family_keeps_the_callers_backend():
+    """A notebook's inline backend must survive plot_family: run under the svg backend and check it stays."""
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    import subprocess
+    import sys
+    code = ("import matplotlib; matplotlib.use('svg')\n"
+            "from p3p_classify.research.families import family, plot_family\n"
+            "plot_family(family('t,1/2,1/2,1,1'))\n"
+            "print(matplotlib.get_backend())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "svg"
+
+
+def test_family_png_from_the_cli(tmp_path):
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    png = tmp_path / "f.png"
+    r = run_cli("family", "--params", "t,1/2,1/2,1,1", "--png", str(png))
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
