@@ -126,6 +126,10 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
     """The border curves of a parameter map: ``fixed`` holds the three parameters off the axes."""
     if x_name not in PARAMETERS or y_name not in PARAMETERS or x_name == y_name:
         raise InputError("the axes must be two different parameters of p, q, r, a, b")
+    missing = [k for k in PARAMETERS if k not in fixed and k not in (x_name, y_name)]
+    if missing:
+        raise InputError(f"the slice needs fixed values for {', '.join(missing)}")
+    fixed_q = {k: to_rational(v, k) for k, v in fixed.items()}
     X, Y, x, y = _XYxy.gens()
     vals = {}
     for k in PARAMETERS:
@@ -134,8 +138,7 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
         elif k == y_name:
             vals[k] = Y
         else:
-            vals[k] = _XYxy.from_dict({(0, 0, 0, 0): to_rational(fixed[k], k)}) if fixed[k] != 0 else \
-                _XYxy.from_dict({})
+            vals[k] = _XYxy.from_dict({(0, 0, 0, 0): fixed_q[k]}) if fixed_q[k] != 0 else _XYxy.from_dict({})
     p, q, r, a, b = (vals[k] for k in PARAMETERS)
     P1 = (1 - a) * y ** 2 - a * x ** 2 - p * y + a * r * x * y + 1
     P2 = (1 - b) * x ** 2 - b * y ** 2 - q * x + b * r * x * y + 1
@@ -157,13 +160,21 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
         if total != 0:
             extra.append((total, f"condition {name} = 0 (the applying components change)"))
     sl = Slice("parameters", x_name, y_name, P1, P2, V, extra)
-    sl.fixed = {k: to_rational(v, k) for k, v in fixed.items()}
+    sl.fixed = fixed_q
     _compute_borders(sl)
     return sl
 
 
 def camera_slice(points, plane) -> Slice:
-    """The border curves of a camera map: the camera at origin + X e1 + Y e2 over A, B, C."""
+    """The border curves of a camera map: the camera at origin + X e1 + Y e2 over A, B, C.
+
+    ``points``: three world points; ``plane``: text for
+    :func:`~p3p_classify.research.camera_maps.parse_plane` or (origin, e1, e2); numbers as
+    :func:`~p3p_classify.exact.rationals.to_rational` reads them.
+    """
+    from p3p_classify.research.camera_maps import rational_plane, world_triangle
+    points = world_triangle(points)
+    plane = rational_plane(plane, points)
     A, B, C = points
     origin, e1, e2 = plane
     X, Y, x, y = _XYxy.gens()
@@ -287,10 +298,17 @@ def _count_at(sl: Slice, xs: fmpq, ys: fmpq) -> dict:
 
 
 def plot_borders(sl: Slice, ax, x_range, y_range, resolution: int = 500) -> None:
-    """Draw the exact border curves' zero sets on ``ax`` (floats for drawing only)."""
+    """Draw the exact border curves' zero sets on ``ax`` (floats for drawing only).
+
+    ``x_range``/``y_range``: (lo, hi), numbers as :func:`~p3p_classify.exact.rationals.to_rational` reads them.
+    """
     import numpy as np
-    xs = np.linspace(float(x_range[0]), float(x_range[1]), resolution)
-    ys = np.linspace(float(y_range[0]), float(y_range[1]), resolution)
+    (x0, x1), (y0, y1) = ([to_rational(v, f"{axis} range") for v in rng]
+                          for rng, axis in ((x_range, "x"), (y_range, "y")))
+    if not (x0 < x1 and y0 < y1):
+        raise InputError("the ranges must have LO < HI on both axes")
+    xs = np.linspace(float(x0), float(x1), resolution)
+    ys = np.linspace(float(y0), float(y1), resolution)
     GX, GY = np.meshgrid(xs, ys)
     for f, _ in sl.borders:
         if str(f) in sl.artefacts:

@@ -14,9 +14,9 @@ solutions), and on a special generatrix (on the cylinder with a true solution of
 """
 from __future__ import annotations
 
-from p3p_classify.errors import GeometryError
+from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
-from p3p_classify.exact.rationals import to_rational, to_rationals
+from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import PARAMETERS
 
 __all__ = ["point_structure", "camera_structure"]
@@ -42,13 +42,15 @@ def camera_structure(points, camera) -> dict:
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.families import RationalFunction, _camera_system
     from p3p_classify.research.numberfield import NumberField, count_solutions, multiplicity_at
-    A, B, C = [tuple(to_rational(v, "world coordinate") for v in P) for P in points]
-    O = tuple(to_rational(v, "camera coordinate") for v in camera)
+    from p3p_classify.research.camera_maps import world_triangle
+    A, B, C = world_triangle(points)
+    try:
+        O = to_rationals(camera, ("camera X", "camera Y", "camera Z"))
+    except TypeError:                       # a bare number, not a point
+        raise InputError(f"the camera is a point (X, Y, Z), got {camera!r}") from None
     if O in (A, B, C):
         raise GeometryError("the camera coincides with a world point")
-    centre, rho2, n = circumcircle(A, B, C) if la.cross(la.sub(B, A), la.sub(C, A)) != (0, 0, 0) else (None,) * 3
-    if centre is None:
-        raise GeometryError("A, B and C are collinear (or coincide): no triangle")
+    centre, rho2, n = circumcircle(A, B, C)
     w = la.sub(O, centre)
     height2 = la.dot(w, n) ** 2 / la.norm2(n)
     axis2 = la.norm2(w) - height2

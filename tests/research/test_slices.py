@@ -2,11 +2,14 @@
 crosses the segment, decided exactly) and the partition's cells have constant counts."""
 from __future__ import annotations
 
+import pytest
 from flint import fmpq
 
 from p3p_classify.engine.solve import solve_point
+from p3p_classify.errors import InputError
 from p3p_classify.research.maps import count_map
-from p3p_classify.research.slices import _real_roots_between, _univariate, parameter_slice, partition
+from p3p_classify.research.slices import (_real_roots_between, _univariate, camera_slice, parameter_slice, partition,
+                                          plot_borders)
 
 FIXED = {"p": "1/2", "q": "1/3", "r": "1/5"}
 
@@ -42,3 +45,41 @@ def test_partition_cells_have_constant_counts():
             y = below + (above - below) * fmpq(k, 4)
             res = solve_point((fmpq(1, 2), fmpq(1, 3), fmpq(1, 5), xs, y))
             assert len(res.solutions) == c["n_physical"], (str(xs), str(y))
+
+
+# ---- numbers of every kind the library reads --------------------------------------------------------
+
+TRIANGLE = [(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)]
+
+
+def test_camera_slice_reads_text_planes_and_text_coordinates():
+    from fractions import Fraction
+    by_text = camera_slice(TRIANGLE, "z=1/2")
+    by_vectors = camera_slice([(1, 0, 0), (Fraction(-3, 5), "0.8", 0), ("-3/5", "-4/5", "0")],
+                              (("0", 0, "1/2"), (1, 0, 0), (0, 1.0, 0)))
+    assert [str(f) for f, _ in by_text.borders] == [str(f) for f, _ in by_vectors.borders]
+
+
+@pytest.mark.parametrize("points, plane, match", [
+    (TRIANGLE, ((0, 0, 1), (1, 0, 0)), "three 3-vectors"),
+    (TRIANGLE, ((0, 0, 1), (1, 0, 0), (2, 0, 0)), "parallel"),
+    ([(1, 0, 0), (0, "1/0", 0), (0, 0, 1)], "z=1", "zero denominator"),
+])
+def test_camera_slice_bad_values_are_input_errors(points, plane, match):
+    with pytest.raises(InputError, match=match):
+        camera_slice(points, plane)
+
+
+def test_parameter_slice_names_missing_fixed_values():
+    with pytest.raises(InputError, match="fixed values for r"):
+        parameter_slice({"p": "1/2", "q": "1/3"}, "a", "b")
+
+
+def test_plot_borders_reads_text_ranges():
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    from matplotlib.figure import Figure
+    ax = Figure().subplots()
+    plot_borders(parameter_slice(FIXED, "a", "b"), ax, ("1/4", "2"), (fmpq(1, 4), 2.0), resolution=60)
+    assert ax.collections, "no border curve drawn in (1/4, 2)^2"
+    with pytest.raises(InputError, match="not a number"):
+        plot_borders(parameter_slice(FIXED, "a", "b"), ax, ("x", "2"), ("1/4", "2"))

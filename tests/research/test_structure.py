@@ -53,3 +53,27 @@ def test_bad_scene():
         camera_structure(TRIANGLE, (1, 0, 0))
     with pytest.raises(GeometryError, match="collinear"):
         camera_structure([(0, 0, 0), (1, 0, 0), (2, 0, 0)], (0, 0, 1))
+
+
+def test_structure_reads_numbers_of_every_kind():
+    from decimal import Decimal
+    from fractions import Fraction
+
+    from flint import fmpq
+    assert point_structure((Fraction(1, 2), "0.5", Decimal("0.5"), fmpq(1), 1.0)) == point_structure((
+        "1/2", "1/2", "1/2", 1, 1))
+    assert camera_structure(TRIANGLE, (0.5, Fraction(1, 3), Decimal(1))) == camera_structure(TRIANGLE, ("1/2", "1/3", "1"))
+    assert camera_structure(TRIANGLE, (Decimal("0.6"), Fraction(4, 5), "2"))["on_danger_cylinder"] is True
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: point_structure(("1/2", "x", 1, 1, 1)), "not a number"),
+    (lambda: point_structure((1, 1, 1, 1)), "expected 5 values"),
+    (lambda: camera_structure(TRIANGLE, (0, "zz", 1)), "not a number"),
+    (lambda: camera_structure(TRIANGLE, 5), "is a point"),
+    (lambda: camera_structure(TRIANGLE[:2], (0, 0, 1)), "three world points"),
+])
+def test_structure_bad_values_are_input_errors(call, match):
+    from p3p_classify.errors import InputError
+    with pytest.raises(InputError, match=match):
+        call()
