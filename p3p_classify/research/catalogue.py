@@ -20,7 +20,7 @@ from flint import fmpq
 
 from p3p_classify.table.decomposition import PARAMETERS
 
-__all__ = ["load", "build", "summary_table", "PATH"]
+__all__ = ["load", "build", "summary_table", "degenerate_reason", "PATH"]
 
 PATH = "catalogue.jsonl"
 ATTEMPTS = 400          # sampler draws per stratum while looking for a realizable instance
@@ -51,6 +51,7 @@ def _unreachable_reason(stratum: str):
 
 
 def _record(stratum: str, sampler, kind: str | None) -> dict:
+    from p3p_classify.engine.classify import classify_point
     from p3p_classify.engine.solve import solve_point
     from p3p_classify.geometry.generator import generate
     rng = random.Random(20261215)
@@ -80,12 +81,82 @@ def _record(stratum: str, sampler, kind: str | None) -> dict:
     else:
         rec["rational_scene_reason"] = None
     rec["unreachable_reason"] = None if realizable is not None else (
-        _unreachable_reason(stratum) or f"no realizable instance in {ATTEMPTS} exact draws; they fail: "
-        + ", ".join(sorted(failed)))
+        (degenerate_reason(tuple(classify_point(first).sets)) if first is not None else None)
+        or f"no realizable instance in {ATTEMPTS} exact draws; they fail: " + ", ".join(sorted(failed)))
     return rec
 
 
+def _named_sets(stratum: str) -> list[str]:
+    """The triangular sets a sampler stratum names in brackets: "M (TS3)" -> ["TS3"]."""
+    head, _, tail = stratum.partition(" (")
+    return [n.strip() for n in tail.rstrip(")").split(",")] if tail else []
+
+
+def _reuse_set_instances(rows, set_rows) -> None:
+    """A sampler stratum ``X (TSn)`` whose own draws found no real scene takes the realizable instance of
+    the row ``sets TSn`` (a point where exactly TSn applies lies on TSn's stratum)."""
+    reached = {r["stratum"][len("sets "):]: r for r in set_rows if r["reached"]}
+    for rec in rows:
+        if rec["reached"]:
+            continue
+        for name in _named_sets(rec["stratum"]):
+            if name in reached:
+                src = reached[name]
+                rec.update({k: src[k] for k in src if k not in ("stratum", "generator_kind", "rational_scene",
+                                                                  "rational_scene_reason")})
+                break
+
+
 SET_DRAWS = 800          # draws per sampler when collecting the combinations of applying sets
+
+# The equations of a triangular set that make the scene degenerate: a condition that is exactly the
+# monomial a (or b) means a = |BC|^2/|AB|^2 = 0 (or b = |AC|^2/|AB|^2 = 0) on the whole stratum.
+_DEGENERATE = {3: "a = |BC|^2/|AB|^2 = 0 means B = C", 4: "b = |AC|^2/|AB|^2 = 0 means A = C"}
+
+
+def degenerate_reason(key) -> str | None:
+    """Why no scene at all reaches the combination ``key`` of triangular sets, computed from the table:
+    one of the sets has among its zero conditions a polynomial that is a nonzero constant times a
+    (or b), so every point of the stratum has a = 0 (or b = 0).  None when no set has one.
+
+    >>> degenerate_reason(("TS3", "TS19")).split(": ")[0]
+    "TS19's equation a = 0 (the table's polynomial a"
+    >>> degenerate_reason(("TS1",)) is None
+    True
+    """
+    from p3p_classify.table.decomposition import TABLE
+    from p3p_classify.table.polynomials import full_polynomial
+    sets = {ts.name: ts for ts in TABLE}
+    for name in key:
+        for cond in sets[name].zero:
+            terms = full_polynomial(cond).to_dict()
+            if len(terms) != 1:
+                continue
+            (exps, coeff), = terms.items()
+            for var, what in _DEGENERATE.items():
+                if coeff != 0 and exps[var] == 1 and sum(exps) == 1:
+                    return (f"{name}'s equation {cond} = 0 (the table's polynomial {full_polynomial(cond)}: "
+                            f"the monomial {PARAMETERS[var]}) forces {PARAMETERS[var]} = 0: {what}: not a scene")
+    return None
+
+
+def _right_triangle_seen_in_its_plane(rng) -> tuple:
+    """A parameter point of TS15 (R identically 0) that a real scene has: the camera in the plane of
+    a triangle with a right angle at C, on its circumcircle.  Then AB is a diameter, seen at a right
+    angle (r = 0), and the rays are coplanar: p = 2 cos(beta), q = 2 sin(beta), so p^2 + q^2 = 4
+    (G = 0).  On TS5's stratum (p^2 + q^2) a = q^2, (p^2 + q^2) b = p^2, r = 0 (the sides
+    |BC|^2 : |AC|^2 : |AB|^2 = q^2 : p^2 : 4 of the right triangle), and there TS4's quadratic is
+    p^2 (q x - 1) G / (p^2 + q^2) = 0 identically: the solutions form a line (``errata
+    ts5_x_equation``).  Rational cos/sin from a random rational slope s (stereographic).
+    """
+    s = fmpq(rng.randint(1, 40), rng.randint(1, 40))
+    cos, sin = (1 - s * s) / (1 + s * s), 2 * s / (1 + s * s)
+    p, q = 2 * cos, 2 * sin
+    return (p, q, fmpq(0), q * q / 4, p * p / 4)
+
+
+# Targeted searches for combinations of sets that the samplers reach only off real scenes.
+TARGETED = {("TS15",): _right_triangle_seen_in_its_plane}
 
 
 def _set_records() -> list[dict]:
@@ -109,6 +180,14 @@ def _set_records() -> list[dict]:
                 found[key] = (params, rep["realizable"])
             if not rep["realizable"]:
                 failed.setdefault(key, set()).update(rep["failed"])
+    for key, targeted in TARGETED.items():
+        if key in found and found[key][1]:
+            continue
+        for _ in range(ATTEMPTS):
+            params = targeted(rng)
+            if tuple(classify_point(params).sets) == key and solve_point(params).realizable["realizable"]:
+                found[key] = (params, True)
+                break
     scenes = {}
     for kind in KINDS:
         sc = generate(kind, random.Random(0))
@@ -125,8 +204,7 @@ def _set_records() -> list[dict]:
         rec.update(_instance(params))
         rec["rational_scene"] = ({"world": scenes[key][1]["world"][:3], "bearings": scenes[key][1]["bearings"][:3]}
                                  if key in scenes else None)
-        why = next((r for k, r in UNREACHABLE.items() if all(n in k for n in key)), None) or next(
-            (r for k, r in UNREACHABLE.items() if any(n in k for n in key) and "not a scene" in r), None)
+        why = degenerate_reason(key) or next((r for k, r in UNREACHABLE.items() if all(n in k for n in key)), None)
         rec["rational_scene_reason"] = None if key in scenes else (
             why or ("no real scene reaches these sets" if not real else
                     "real scenes exist; the scene generator has no rational construction for these sets"))
@@ -156,7 +234,9 @@ def build() -> list[dict]:
     for kind in KINDS:
         if kind not in SAMPLERS:
             rows.append(_record(kind, None, kind))
-    return rows + _set_records()
+    set_rows = _set_records()
+    _reuse_set_instances(rows, set_rows)
+    return rows + set_rows
 
 
 def dumps(rows) -> str:

@@ -27,7 +27,7 @@ def point_structure(params) -> dict:
     from p3p_classify.engine.solve import solve_point
     res = solve_point(to_rationals(params, PARAMETERS))
     physical = res.solutions
-    return {"components": list(res.components), "curve": bool(res.infinite), "curves": list(res.curves),
+    return {"components": list(res.components), "curve": bool(res.infinite), "curves": [c.to_dict() for c in res.curves],
             "n_complex": res.n_complex, "n_real": res.n_real, "n_physical": len(physical),
             "solutions": [{"x": pt.digits(20)[0], "y": pt.digits(20)[1], "multiplicity": pt.multiplicity}
                           for pt in physical],

@@ -77,3 +77,11 @@ def test_structure_bad_values_are_input_errors(call, match):
     from p3p_classify.errors import InputError
     with pytest.raises(InputError, match=match):
         call()
+
+
+def test_point_structure_curves_have_the_engine_record_shape():
+    from p3p_classify import solve
+    from p3p_classify.io.report import result_to_dict
+    s = point_structure(("6/5", "8/5", 0, "16/25", "9/25"))       # a 3-4-5 triangle seen from its own plane
+    assert s["curves"] == [{"equation": "4*x + 3*y - 5", "physical": True}]
+    assert s["curves"] == result_to_dict(solve("6/5", "8/5", 0, "16/25", "9/25"))["curves"]
