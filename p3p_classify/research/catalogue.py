@@ -111,7 +111,7 @@ SET_DRAWS = 800          # draws per sampler when collecting the combinations of
 
 # The equations of a triangular set that make the scene degenerate: a condition that is exactly the
 # monomial a (or b) means a = |BC|^2/|AB|^2 = 0 (or b = |AC|^2/|AB|^2 = 0) on the whole stratum.
-_DEGENERATE = {3: "a = |BC|^2/|AB|^2 = 0 means B = C", 4: "b = |AC|^2/|AB|^2 = 0 means A = C"}
+_DEGENERATE = {3: ("|BC|^2/|AB|^2", "B = C"), 4: ("|AC|^2/|AB|^2", "A = C")}
 
 
 def degenerate_reason(key) -> str | None:
@@ -119,8 +119,8 @@ def degenerate_reason(key) -> str | None:
     one of the sets has among its zero conditions a polynomial that is a nonzero constant times a
     (or b), so every point of the stratum has a = 0 (or b = 0).  None when no set has one.
 
-    >>> degenerate_reason(("TS3", "TS19")).split(": ")[0]
-    "TS19's equation a = 0 (the table's polynomial a"
+    >>> degenerate_reason(("TS3", "TS19"))
+    "TS19's equation a = 0 is the monomial a, so a = |BC|^2/|AB|^2 = 0 on the stratum: B = C, not a scene"
     >>> degenerate_reason(("TS1",)) is None
     True
     """
@@ -133,10 +133,11 @@ def degenerate_reason(key) -> str | None:
             if len(terms) != 1:
                 continue
             (exps, coeff), = terms.items()
-            for var, what in _DEGENERATE.items():
+            for var, (ratio, coincide) in _DEGENERATE.items():
                 if coeff != 0 and exps[var] == 1 and sum(exps) == 1:
-                    return (f"{name}'s equation {cond} = 0 (the table's polynomial {full_polynomial(cond)}: "
-                            f"the monomial {PARAMETERS[var]}) forces {PARAMETERS[var]} = 0: {what}: not a scene")
+                    v = PARAMETERS[var]
+                    return (f"{name}'s equation {cond} = 0 is the monomial {v}, so {v} = {ratio} = 0 on the "
+                            f"stratum: {coincide}, not a scene")
     return None
 
 
@@ -244,14 +245,20 @@ def dumps(rows) -> str:
 
 
 def summary_table(rows=None) -> str:
-    """A Markdown table: stratum, reached, components, solutions, rational scene."""
+    """A Markdown table: stratum, reached, components, solutions, rational scene.
+
+    A '|' inside a cell (|BC|^2) is written '\\|' so that it does not split the cell.
+    """
     rows = load() if rows is None else rows
     out = ["| stratum | real scene | components | physical / real / complex | multiplicities | rational scene |",
            "| --- | --- | --- | --- | --- | --- |"]
     for r in rows:
-        counts = "curve" if r.get("curve") else f"{r.get('n_physical')} / {r.get('n_real')} / {r.get('n_complex')}"
+        if r.get("curve"):
+            counts = "curve" + (" (physical)" if any(c["physical"] for c in r["curves"]) else "")
+        else:
+            counts = f"{r.get('n_physical')} / {r.get('n_real')} / {r.get('n_complex')}"
         rational = "yes" if r["rational_scene"] else "no: " + (r["rational_scene_reason"] or "")
         reached = "yes" if r["reached"] else "no: " + (r["unreachable_reason"] or "")
-        out.append(f"| {r['stratum']} | {reached} | {r.get('components')} | {counts} | "
-                   f"{r.get('multiplicities')} | {rational} |")
+        cells = [r["stratum"], reached, str(r.get("components")), counts, str(r.get("multiplicities")), rational]
+        out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(out) + "\n"

@@ -54,7 +54,7 @@ def test_every_unreached_row_has_a_computed_reason():
         params = tuple(r["params"][k] for k in PARAMETERS)
         sets = tuple(classify_point(tuple(_q(v) for v in params)).sets)
         assert r["unreachable_reason"] == catalogue.degenerate_reason(sets), r["stratum"]
-        forced = r["unreachable_reason"].split(" forces ")[1].split(" = 0")[0]
+        forced = r["unreachable_reason"].split(" is the monomial ")[1].split(",")[0]
         assert r["params"][forced] == "0", r["stratum"]
 
 
@@ -81,3 +81,10 @@ def test_targeted_search_lands_on_ts15_only():
 def _q(text):
     from p3p_classify.exact.rationals import to_rational
     return to_rational(text)
+
+
+def test_the_docs_show_the_current_summary_table():
+    root = Path(__file__).resolve().parents[2]
+    table = catalogue.summary_table()
+    for doc in ("docs/research.md", "docs/research_readme_section.md"):
+        assert table in (root / doc).read_text(encoding="utf-8"), f"{doc}: regenerate the table from summary_table()"

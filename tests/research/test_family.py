@@ -253,3 +253,28 @@ def test_family_png_from_the_cli(tmp_path):
     r = run_cli("family", "--params", "t,1/2,1/2,1,1", "--png", str(png))
     assert r.returncode == 0, r.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_equilateral_axis_is_t_in_minus_1_to_2():
+    """The family (t, t, t, 1, 1) is the camera on the axis of an equilateral triangle, and the axis is
+    t in (-1, 2): A, B, C = e1, e2, e3 (side sqrt 2), the camera at (s, s, s); s = 1/3 is the centre."""
+    from p3p_classify.exact import linalg as la
+    from p3p_classify.research.structure import camera_structure
+    A, B, C = [tuple(fmpq(int(i == j)) for j in range(3)) for i in range(3)]
+
+    def t_at(s):            # 2 cos(angle AOB) = 2 (OA . OB) / |OA|^2, rational since |OA| = |OB|
+        O = (s, s, s)
+        u, v = la.sub(A, O), la.sub(B, O)
+        return 2 * la.dot(u, v) / la.dot(u, u)
+
+    assert t_at(fmpq(1, 3)) == -1                       # the centre, in the plane: rays 120 degrees apart
+    assert t_at(fmpq(1)) == 1 and la.norm2(la.sub(A, (1, 1, 1))) == la.norm2(la.sub(A, B))  # regular tetrahedron
+    heights = [fmpq(1, 3) + fmpq(k, 7) for k in (1, 2, 3, 5, 9, 20, 100)]
+    ts = [t_at(s) for s in heights]
+    assert ts == sorted(ts) and -1 < ts[0] and ts[-1] < 2     # increasing from -1 towards 2 along the axis
+    assert t_at(fmpq(10 ** 6)) > 2 - fmpq(1, 10 ** 11)
+    fam = family("t,t,t,1,1", lo=-1, hi=2)
+    for s, t in zip(heights, ts):                       # the camera route counts what the family says at t
+        here = camera_structure([A, B, C], (s, s, s))
+        assert fam.count_at(t)["n_physical"] == here["n_physical"], s
+    assert {fam.count_at(t)["n_physical"] for t in ts} == {1, 4}     # both sides of the tetrahedron are seen
