@@ -222,8 +222,8 @@ def _in_x(f) -> fmpq_poly:
 
 
 def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
-    from p3p_classify.research.families import _rational_number
-    L, H = _rational_number(lo), _rational_number(hi)
+    from p3p_classify.research.family_counts import rational_number
+    L, H = rational_number(lo), rational_number(hi)
     out = []
     for f, _ in factor_over_q(poly):
         for z in roots_of(f):
@@ -235,7 +235,7 @@ def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
 def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
     each with a rational sample point and its exact counts (see the module docstring)."""
-    from p3p_classify.research.families import _rational_number, _sample
+    from p3p_classify.research.family_counts import rational_number, sample_between
     x0, x1 = (to_rational(v, "x range") for v in x_range)
     y0, y1 = (to_rational(v, "y range") for v in y_range)
     if not (x0 < x1 and y0 < y1):
@@ -259,19 +259,19 @@ def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     for z in critical:
         if not distinct or compare_real(distinct[-1], z) != 0:
             distinct.append(z)
-    bounds = [_rational_number(x0)] + distinct + [_rational_number(x1)]
+    bounds = [rational_number(x0)] + distinct + [rational_number(x1)]
     cells = []
     for k, (left, right) in enumerate(zip(bounds, bounds[1:])):
-        xs = _sample(left, right)
+        xs = sample_between(left, right)
         ys = []
         for f in in_y:
             ys.extend(_real_roots_between(_univariate(f, 1, xs), y0, y1))
         ys.sort(key=cmp_to_key(compare_real))
-        ybounds = [_rational_number(y0)] + ys + [_rational_number(y1)]
+        ybounds = [rational_number(y0)] + ys + [rational_number(y1)]
         for below, above in zip(ybounds, ybounds[1:]):
             if compare_real(below, above) == 0:
                 continue
-            sample_y = _sample(below, above)
+            sample_y = sample_between(below, above)
             counts = _count_at(sl, xs, sample_y)
             cells.append({"x": [left.digits(12), right.digits(12)], "x_sample": str(xs),
                           "y_at_sample": [below.digits(12), above.digits(12)], "sample": [str(xs), str(sample_y)],

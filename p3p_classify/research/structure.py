@@ -40,7 +40,8 @@ def camera_structure(points, camera) -> dict:
     from flint import fmpq_poly
 
     from p3p_classify.geometry.scenes import circumcircle
-    from p3p_classify.research.families import RationalFunction, _camera_system
+    from p3p_classify.research.expressions import RationalFunction
+    from p3p_classify.research.family_systems import camera_system
     from p3p_classify.research.numberfield import NumberField, count_solutions, multiplicity_at
     from p3p_classify.research.camera_maps import world_triangle
     A, B, C = world_triangle(points)
@@ -57,7 +58,7 @@ def camera_structure(points, camera) -> dict:
     on_cylinder = axis2 == rho2
     in_plane = height2 == 0
     on_circle = on_cylinder and in_plane
-    system = _camera_system([A, B, C], [RationalFunction(fmpq_poly([c])) for c in O])
+    system = camera_system([A, B, C], [RationalFunction(fmpq_poly([c])) for c in O])
     K = NumberField.rational(0)
     counts = count_solutions(K, system.P1, system.P2, system.V)
     out = {"on_danger_cylinder": on_cylinder, "on_circumcircle": on_circle, "coplanar_rays": in_plane,

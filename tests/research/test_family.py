@@ -151,19 +151,20 @@ def test_camera_family_constant_on_each_interval(path, lo, hi):
     # route (independent of the number-field route that the family uses), and the components
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.camera_maps import count_cell
-    from p3p_classify.research.families import _camera_components, _camera_system, parse_family
+    from p3p_classify.research.families import parse_family
+    from p3p_classify.research.family_systems import camera_components, camera_system
     points = [(fmpq(1), fmpq(0), fmpq(0)), (fmpq(-3, 5), fmpq(4, 5), fmpq(0)), (fmpq(-3, 5), fmpq(-4, 5), fmpq(0))]
     fam = family(points=points, camera=path, lo=lo, hi=hi)
     assert fam.proven
     curve = parse_family(path, 3, "XYZ")
-    system = _camera_system(points, curve)
+    system = camera_system(points, curve)
     for iv in fam.intervals:
         for t in _inner_rationals(fam, iv):
             O = tuple(c(t) for c in curve)
             n, status = count_cell(points, O, circumcircle(*points))
             if status == "certified":
                 assert n == iv.n_physical, (path, str(t))
-            assert _camera_components(system, t) == iv.components, (path, str(t))
+            assert camera_components(system, t) == iv.components, (path, str(t))
 
 
 @pytest.mark.parametrize("text", FAMILIES + ["1/t,1,1,1,1", "(t-1)/(t+1),1/2,t,1,1"])
@@ -185,9 +186,10 @@ def test_counts_at_component_only_critical_values_match_the_neighbours(text):
 def test_family_system_counts_agree_with_the_engine(text):
     # the family's own system (denominators cleared, some negative) counted by the number-field route
     # at rational t, against the engine at the same parameters
-    from p3p_classify.research.families import _parameter_system, parse_family
+    from p3p_classify.research.families import parse_family
+    from p3p_classify.research.family_systems import parameter_system
     fns = parse_family(text)
-    system = _parameter_system(fns)
+    system = parameter_system(fns)
     for t in (fmpq(-7, 2), fmpq(-3, 2), fmpq(-1, 3), fmpq(1, 3), fmpq(5, 4), fmpq(5, 2)):
         point = tuple(f(t) for f in fns)
         if any(v is None for v in point):

@@ -30,7 +30,7 @@ def test_partition_cells_have_constant_counts():
     s = parameter_slice(FIXED, "a", "b")
     cells = partition(s, ("1/2", 1), ("1/2", 1))
     assert cells
-    from p3p_classify.research.families import _rational_number
+    from p3p_classify.research.family_counts import rational_number
     from p3p_classify.exact.algebraic import arb_interval, compare_real
     for c in cells[::5]:
         xs, ys = (fmpq(*map(int, (v.split("/") + ["1"])[:2])) for v in c["sample"])
@@ -38,7 +38,7 @@ def test_partition_cells_have_constant_counts():
         roots = sorted((z for f, _ in s.borders if _univariate(f, 1, xs).degree() > 0
                         for z in _real_roots_between(_univariate(f, 1, xs), fmpq(1, 2), fmpq(1))),
                        key=lambda z: float(z))
-        Ys = _rational_number(ys)
+        Ys = rational_number(ys)
         below = max([arb_interval(z.real_ball(200))[1] for z in roots if compare_real(z, Ys) < 0] + [fmpq(1, 2)])
         above = min([arb_interval(z.real_ball(200))[0] for z in roots if compare_real(z, Ys) > 0] + [fmpq(1)])
         for k in (1, 2, 3):
