@@ -6,7 +6,8 @@ from __future__ import annotations
 
 from flint import acb, fmpq, fmpq_poly, fmpz_poly
 
-from p3p_classify.exact.algebraic import BASE_PREC, AlgebraicNumber, roots_of
+from p3p_classify.exact.algebraic import AlgebraicNumber, roots_of
+from p3p_classify.exact.precision import BASE_PREC
 from p3p_classify.research.family_systems import FamilySystem, camera_components, components_at
 from p3p_classify.research.numberfield import NumberField, count_solutions
 

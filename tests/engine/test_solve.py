@@ -79,7 +79,8 @@ def _random_quartics(n, seed):
 
 
 def test_real_root_count_and_certified_roots_match_exact_isolation():
-    from p3p_classify.exact.algebraic import CertifiedRoot, certified_real_roots, real_root_count, roots_of
+    from p3p_classify.exact.algebraic import roots_of
+    from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots, real_root_count
     certified = 0
     for f in _random_quartics(800, seed=4):
         coeffs = tuple(int(c) for c in reversed(f.coeffs()))
