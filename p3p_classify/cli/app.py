@@ -143,6 +143,9 @@ def solve_text(d: dict, shown: list, verified: str | None = None) -> str:
         lines.append(f"warning         {w}")
     if verified:
         lines.append(f"verified        {ROUTES.get(verified, verified)} finds the same solutions and multiplicities")
+    if d.get("verification"):
+        from p3p_classify.verify.msolve import describe
+        lines.append(f"verification    {describe(d['verification'])}")
     lines.append(f"words           {GLOSSARY}")
     return "\n".join(lines)
 
@@ -152,6 +155,8 @@ def _cmd_solve(ns) -> int:
     params = [ns.p, ns.q, ns.r, ns.a, ns.b]
     res = solve(*params, verify=ns.verify or False)
     d = result_to_dict(res, ns.digits, ns.exact)
+    if res.verification is not None:
+        d["verification"] = res.verification
     if ns.json:
         _flush_stdout(json.dumps({**d, "error": None}, indent=2))     # the batch format, as one object
     else:

@@ -66,6 +66,7 @@ class SolveResult:
         self.table1: list = []
         self.warnings: list = []
         self.route = route
+        self.verification = None            # the report of solve(..., verify="msolve")
         self._solutions = None
         self._sorted = False                # real_points are in ascending x with distinct x
 
@@ -303,7 +304,7 @@ def _solve_fast(params: tuple, cls: Classification) -> SolveResult | None:
     return result
 
 
-def solve_point(params: tuple, verify: bool = False, fast_path: bool = True) -> SolveResult:
+def solve_point(params: tuple, verify: bool | str = False, fast_path: bool = True) -> SolveResult:
     """:func:`solve` for parameters already read as a tuple of fmpq.
 
     ``fast_path=False`` always takes the exact route (factorisation over Q), for comparisons;
@@ -326,17 +327,22 @@ def solve_point(params: tuple, verify: bool = False, fast_path: bool = True) -> 
     for msg in messages:
         result.warnings.append(msg)
         _warnings.warn(msg, RuntimeWarning, stacklevel=2)
-    if verify:
+    if verify == "msolve":      # msolve's report (counts, boxes, time) is kept on the result
+        from p3p_classify.verify.msolve import verify_with_msolve
+        result.verification = verify_with_msolve(result)
+    elif verify:
         from p3p_classify.verify.oracle import check_against_oracle
         check_against_oracle(result)
     return result
 
 
-def solve(p, q, r, a, b, verify: bool = False) -> SolveResult:
+def solve(p, q, r, a, b, verify: bool | str = False) -> SolveResult:
     """Classify and solve the P3P system ES exactly at rational parameters.
 
     Values may be int, Fraction, str ("-3/7", "0.125"), float (read as its exact binary
     value), sympy Rational or flint fmpq.  ``verify=True`` also runs the independent
-    route (:mod:`p3p_classify.verify.oracle`) and raises on any disagreement.
+    route (:mod:`p3p_classify.verify.oracle`) and raises on any disagreement; ``verify="msolve"``
+    checks against msolve instead (optional extra ``msolve``) and keeps its report in
+    ``result.verification`` (:func:`p3p_classify.verify.msolve.verify_with_msolve`).
     """
     return solve_point(to_rationals((p, q, r, a, b), PARAMETERS), verify=verify)
