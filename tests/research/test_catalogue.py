@@ -86,5 +86,5 @@ def _q(text):
 def test_the_docs_show_the_current_summary_table():
     root = Path(__file__).resolve().parents[2]
     table = catalogue.summary_table()
-    for doc in ("docs/research.md", "docs/research_readme_section.md"):
+    for doc in ("docs/research.md", "README.md"):
         assert table in (root / doc).read_text(encoding="utf-8"), f"{doc}: regenerate the table from summary_table()"
