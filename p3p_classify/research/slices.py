@@ -126,6 +126,10 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
     """The border curves of a parameter map: ``fixed`` holds the three parameters off the axes."""
     if x_name not in PARAMETERS or y_name not in PARAMETERS or x_name == y_name:
         raise InputError("the axes must be two different parameters of p, q, r, a, b")
+    missing = [k for k in PARAMETERS if k not in fixed and k not in (x_name, y_name)]
+    if missing:
+        raise InputError(f"the slice needs fixed values for {', '.join(missing)}")
+    fixed_q = {k: to_rational(v, k) for k, v in fixed.items()}
     X, Y, x, y = _XYxy.gens()
     vals = {}
     for k in PARAMETERS:
@@ -134,8 +138,7 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
         elif k == y_name:
             vals[k] = Y
         else:
-            vals[k] = _XYxy.from_dict({(0, 0, 0, 0): to_rational(fixed[k], k)}) if fixed[k] != 0 else \
-                _XYxy.from_dict({})
+            vals[k] = _XYxy.from_dict({(0, 0, 0, 0): fixed_q[k]}) if fixed_q[k] != 0 else _XYxy.from_dict({})
     p, q, r, a, b = (vals[k] for k in PARAMETERS)
     P1 = (1 - a) * y ** 2 - a * x ** 2 - p * y + a * r * x * y + 1
     P2 = (1 - b) * x ** 2 - b * y ** 2 - q * x + b * r * x * y + 1
@@ -157,13 +160,21 @@ def parameter_slice(fixed: dict, x_name: str, y_name: str) -> Slice:
         if total != 0:
             extra.append((total, f"condition {name} = 0 (the applying components change)"))
     sl = Slice("parameters", x_name, y_name, P1, P2, V, extra)
-    sl.fixed = {k: to_rational(v, k) for k, v in fixed.items()}
+    sl.fixed = fixed_q
     _compute_borders(sl)
     return sl
 
 
 def camera_slice(points, plane) -> Slice:
-    """The border curves of a camera map: the camera at origin + X e1 + Y e2 over A, B, C."""
+    """The border curves of a camera map: the camera at origin + X e1 + Y e2 over A, B, C.
+
+    ``points``: three world points; ``plane``: text for
+    :func:`~p3p_classify.research.camera_maps.parse_plane` or (origin, e1, e2); numbers as
+    :func:`~p3p_classify.exact.rationals.to_rational` reads them.
+    """
+    from p3p_classify.research.camera_maps import rational_plane, world_triangle
+    points = world_triangle(points)
+    plane = rational_plane(plane, points)
     A, B, C = points
     origin, e1, e2 = plane
     X, Y, x, y = _XYxy.gens()
@@ -211,8 +222,8 @@ def _in_x(f) -> fmpq_poly:
 
 
 def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
-    from p3p_classify.research.families import _rational_number
-    L, H = _rational_number(lo), _rational_number(hi)
+    from p3p_classify.research.family_counts import rational_number
+    L, H = rational_number(lo), rational_number(hi)
     out = []
     for f, _ in factor_over_q(poly):
         for z in roots_of(f):
@@ -224,7 +235,7 @@ def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
 def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
     each with a rational sample point and its exact counts (see the module docstring)."""
-    from p3p_classify.research.families import _rational_number, _sample
+    from p3p_classify.research.family_counts import rational_number, sample_between
     x0, x1 = (to_rational(v, "x range") for v in x_range)
     y0, y1 = (to_rational(v, "y range") for v in y_range)
     if not (x0 < x1 and y0 < y1):
@@ -248,19 +259,19 @@ def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     for z in critical:
         if not distinct or compare_real(distinct[-1], z) != 0:
             distinct.append(z)
-    bounds = [_rational_number(x0)] + distinct + [_rational_number(x1)]
+    bounds = [rational_number(x0)] + distinct + [rational_number(x1)]
     cells = []
     for k, (left, right) in enumerate(zip(bounds, bounds[1:])):
-        xs = _sample(left, right)
+        xs = sample_between(left, right)
         ys = []
         for f in in_y:
             ys.extend(_real_roots_between(_univariate(f, 1, xs), y0, y1))
         ys.sort(key=cmp_to_key(compare_real))
-        ybounds = [_rational_number(y0)] + ys + [_rational_number(y1)]
+        ybounds = [rational_number(y0)] + ys + [rational_number(y1)]
         for below, above in zip(ybounds, ybounds[1:]):
             if compare_real(below, above) == 0:
                 continue
-            sample_y = _sample(below, above)
+            sample_y = sample_between(below, above)
             counts = _count_at(sl, xs, sample_y)
             cells.append({"x": [left.digits(12), right.digits(12)], "x_sample": str(xs),
                           "y_at_sample": [below.digits(12), above.digits(12)], "sample": [str(xs), str(sample_y)],
@@ -287,10 +298,17 @@ def _count_at(sl: Slice, xs: fmpq, ys: fmpq) -> dict:
 
 
 def plot_borders(sl: Slice, ax, x_range, y_range, resolution: int = 500) -> None:
-    """Draw the exact border curves' zero sets on ``ax`` (floats for drawing only)."""
+    """Draw the exact border curves' zero sets on ``ax`` (floats for drawing only).
+
+    ``x_range``/``y_range``: (lo, hi), numbers as :func:`~p3p_classify.exact.rationals.to_rational` reads them.
+    """
     import numpy as np
-    xs = np.linspace(float(x_range[0]), float(x_range[1]), resolution)
-    ys = np.linspace(float(y_range[0]), float(y_range[1]), resolution)
+    (x0, x1), (y0, y1) = ([to_rational(v, f"{axis} range") for v in rng]
+                          for rng, axis in ((x_range, "x"), (y_range, "y")))
+    if not (x0 < x1 and y0 < y1):
+        raise InputError("the ranges must have LO < HI on both axes")
+    xs = np.linspace(float(x0), float(x1), resolution)
+    ys = np.linspace(float(y0), float(y1), resolution)
     GX, GY = np.meshgrid(xs, ys)
     for f, _ in sl.borders:
         if str(f) in sl.artefacts:

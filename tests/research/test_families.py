@@ -151,19 +151,20 @@ def test_camera_family_constant_on_each_interval(path, lo, hi):
     # route (independent of the number-field route that the family uses), and the components
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.camera_maps import count_cell
-    from p3p_classify.research.families import _camera_components, _camera_system, parse_family
+    from p3p_classify.research.families import parse_family
+    from p3p_classify.research.family_systems import camera_components, camera_system
     points = [(fmpq(1), fmpq(0), fmpq(0)), (fmpq(-3, 5), fmpq(4, 5), fmpq(0)), (fmpq(-3, 5), fmpq(-4, 5), fmpq(0))]
     fam = family(points=points, camera=path, lo=lo, hi=hi)
     assert fam.proven
     curve = parse_family(path, 3, "XYZ")
-    system = _camera_system(points, curve)
+    system = camera_system(points, curve)
     for iv in fam.intervals:
         for t in _inner_rationals(fam, iv):
             O = tuple(c(t) for c in curve)
             n, status = count_cell(points, O, circumcircle(*points))
             if status == "certified":
                 assert n == iv.n_physical, (path, str(t))
-            assert _camera_components(system, t) == iv.components, (path, str(t))
+            assert camera_components(system, t) == iv.components, (path, str(t))
 
 
 @pytest.mark.parametrize("text", FAMILIES + ["1/t,1,1,1,1", "(t-1)/(t+1),1/2,t,1,1"])
@@ -185,9 +186,10 @@ def test_counts_at_component_only_critical_values_match_the_neighbours(text):
 def test_family_system_counts_agree_with_the_engine(text):
     # the family's own system (denominators cleared, some negative) counted by the number-field route
     # at rational t, against the engine at the same parameters
-    from p3p_classify.research.families import _parameter_system, parse_family
+    from p3p_classify.research.families import parse_family
+    from p3p_classify.research.family_systems import parameter_system
     fns = parse_family(text)
-    system = _parameter_system(fns)
+    system = parameter_system(fns)
     for t in (fmpq(-7, 2), fmpq(-3, 2), fmpq(-1, 3), fmpq(1, 3), fmpq(5, 4), fmpq(5, 2)):
         point = tuple(f(t) for f in fns)
         if any(v is None for v in point):
@@ -199,3 +201,82 @@ def test_family_system_counts_agree_with_the_engine(text):
             continue
         assert (got["n_physical"], got["n_real"], got["n_complex"]) == \
             (len(res.solutions), res.n_real, res.n_complex), (text, str(t))
+
+
+# ---- numbers of every kind the library reads; the caller's matplotlib backend ----------------------
+
+def test_family_reads_numbers_of_every_kind_exactly():
+    from decimal import Decimal
+    from fractions import Fraction
+    by_text = family("t,1/2,1/2,1,1")
+    by_numbers = family(["t", Fraction(1, 2), Decimal("0.5"), fmpq(1), 1.0])
+    assert by_numbers.to_dict() == by_text.to_dict()
+    cam = family(points=[(1, 0, 0), ("-3/5", "4/5", 0), (Fraction(-3, 5), Decimal("-0.8"), 0.0)],
+                 camera=["t", 0, fmpq(1)])
+    assert cam.to_dict() == family(points=[(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)],
+                                   camera="t,0,1").to_dict()
+
+
+def test_family_float_is_its_binary_value():
+    fam = family(["t", 0.1, "1/2", 1, 1])
+    assert "3602879701896397/36028797018963968" in fam.description   # 0.1 as a double, not 1/10
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"params": ["t", 1]}, "expected 5 expressions"),
+    ({"params": ["t", 1, 1, 1, float("nan")]}, "not a finite number"),
+    ({"params": ["t", 1, 1, True, 1]}, "boolean"),
+    ({"points": [(1, 0, 0), (0, "x", 0), (0, 0, 1)], "camera": "t,0,1"}, "not a number"),
+    ({"points": [(1, 0, 0), (0, 1, 0)], "camera": "t,0,1"}, "three world points"),
+    ({"points": [(1, 0, 0), (0, 1, 0), (0, 0, 1)], "camera": ["t", 0]}, "expected 3 expressions"),
+])
+def test_family_bad_values_are_input_errors(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        family(**kwargs)
+
+
+def test_plot_family_keeps_the_callers_backend():
+    """A notebook's inline backend must survive plot_family: run under the svg backend and check it stays."""
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    import subprocess
+    import sys
+    code = ("import matplotlib; matplotlib.use('svg')\n"
+            "from p3p_classify.research.families import family, plot_family\n"
+            "plot_family(family('t,1/2,1/2,1,1'))\n"
+            "print(matplotlib.get_backend())\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "svg"
+
+
+def test_family_png_from_the_cli(tmp_path):
+    pytest.importorskip("matplotlib", reason="the plot extra (matplotlib) is not installed")
+    png = tmp_path / "f.png"
+    r = run_cli("family", "--params", "t,1/2,1/2,1,1", "--png", str(png))
+    assert r.returncode == 0, r.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_equilateral_axis_is_t_in_minus_1_to_2():
+    """The family (t, t, t, 1, 1) is the camera on the axis of an equilateral triangle, and the axis is
+    t in (-1, 2): A, B, C = e1, e2, e3 (side sqrt 2), the camera at (s, s, s); s = 1/3 is the centre."""
+    from p3p_classify.exact import linalg as la
+    from p3p_classify.research.structure import camera_structure
+    A, B, C = [tuple(fmpq(int(i == j)) for j in range(3)) for i in range(3)]
+
+    def t_at(s):            # 2 cos(angle AOB) = 2 (OA . OB) / |OA|^2, rational since |OA| = |OB|
+        O = (s, s, s)
+        u, v = la.sub(A, O), la.sub(B, O)
+        return 2 * la.dot(u, v) / la.dot(u, u)
+
+    assert t_at(fmpq(1, 3)) == -1                       # the centre, in the plane: rays 120 degrees apart
+    assert t_at(fmpq(1)) == 1 and la.norm2(la.sub(A, (1, 1, 1))) == la.norm2(la.sub(A, B))  # regular tetrahedron
+    heights = [fmpq(1, 3) + fmpq(k, 7) for k in (1, 2, 3, 5, 9, 20, 100)]
+    ts = [t_at(s) for s in heights]
+    assert ts == sorted(ts) and -1 < ts[0] and ts[-1] < 2     # increasing from -1 towards 2 along the axis
+    assert t_at(fmpq(10 ** 6)) > 2 - fmpq(1, 10 ** 11)
+    fam = family("t,t,t,1,1", lo=-1, hi=2)
+    for s, t in zip(heights, ts):                       # the camera route counts what the family says at t
+        here = camera_structure([A, B, C], (s, s, s))
+        assert fam.count_at(t)["n_physical"] == here["n_physical"], s
+    assert {fam.count_at(t)["n_physical"] for t in ts} == {1, 4}     # both sides of the tetrahedron are seen
