@@ -41,10 +41,9 @@ def test_errors_are_one_hierarchy():
     assert issubclass(GeometryError, InputError) and issubclass(InputError, ValueError)
 
 
-# Known and reported: groundtruth exports functions named like its modules, so
-# `import p3p_classify.groundtruth.dataset as m` gives the function.  Remove the entry when renamed
-# (the test fails when a listed clash is gone, so this list cannot go stale).
-KNOWN_CLASHES = {"p3p_classify.groundtruth": {"dataset", "evaluate"}}
+# A package's public function may not share its name with one of its modules: then
+# `import p3p_classify.pkg.name as m` would give the function.  No exception is allowed.
+KNOWN_CLASHES: dict = {}
 
 
 def test_no_public_name_is_also_a_submodule():

@@ -59,7 +59,7 @@ def _show_progress(mode: str) -> bool:
 def cmd_dataset(ns) -> int:
     from p3p_classify.cli.geometry import write_text
     from p3p_classify.geometry.generator import GenerationFailed
-    from p3p_classify.groundtruth.dataset import dataset, write_dataset
+    from p3p_classify.groundtruth.datasets import dataset, write_dataset
     if ns.mix and ns.kind:
         print("error: give --kind or --mix, not both", file=sys.stderr)
         return 2
@@ -97,8 +97,8 @@ def cmd_dataset(ns) -> int:
 
 def cmd_evaluate(ns) -> int:
     from p3p_classify.cli.geometry import write_text
-    from p3p_classify.groundtruth.dataset import load_dataset
-    from p3p_classify.groundtruth.evaluate import evaluate
+    from p3p_classify.groundtruth.datasets import load_dataset
+    from p3p_classify.groundtruth.evaluation import evaluate
     try:
         data = load_dataset(ns.dataset)
         report = evaluate(data, ns.solver, tols=ns.tol or (1e-4, 1e-6, 1e-9), match_tol=ns.match_tol,
@@ -131,7 +131,7 @@ def cmd_evaluate(ns) -> int:
 def add_commands(sub) -> None:
     """Register ``dataset`` and ``evaluate`` on the main parser's subcommands."""
     from p3p_classify.cli.geometry import KIND_HELP, kind_argument
-    from p3p_classify.groundtruth.dataset import MIX
+    from p3p_classify.groundtruth.datasets import MIX
     d = sub.add_parser("dataset", help="exact scenes with every exact pose, float64 inputs and the rounding control",
                        formatter_class=argparse.RawDescriptionHelpFormatter,
                        epilog=KIND_HELP + "\n\n--mix draws each scene's kind with these weights:\n"

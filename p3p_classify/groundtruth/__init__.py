@@ -3,14 +3,14 @@
 A tool beside the layers (like ``research``): it imports the layers (geometry, engine, table,
 exact), and nothing in the layers imports it.
 
-* :mod:`.dataset`: exact scenes of every generator kind with every exact pose, the float64
+* :mod:`.datasets`: exact scenes of every generator kind with every exact pose, the float64
   inputs exactly as a peer receives them, and the rounding control;
 * :mod:`.peers`: the built-in float solvers (OpenCV, PoseLib) and user callables;
 * :mod:`.matcher`: the order-free, multiplicity-aware matching of returned poses to exact ones;
-* :mod:`.evaluate`: per solver x kind (x stratum) metrics, returned as data;
+* :mod:`.evaluation`: per solver x kind (x stratum) metrics, returned as data;
 * :mod:`.report`: the terminal table, Markdown, JSON and plots of an evaluation.
 """
-from p3p_classify.groundtruth.dataset import dataset, load_dataset, write_dataset
-from p3p_classify.groundtruth.evaluate import evaluate
+from p3p_classify.groundtruth.datasets import dataset, load_dataset, write_dataset
+from p3p_classify.groundtruth.evaluation import evaluate
 
 __all__ = ["dataset", "load_dataset", "write_dataset", "evaluate"]

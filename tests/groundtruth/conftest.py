@@ -1,7 +1,7 @@
 """A small exact dataset shared by the ground-truth tests (a few dozen records, built once)."""
 import pytest
 
-from p3p_classify.groundtruth.dataset import dataset
+from p3p_classify.groundtruth.datasets import dataset
 
 
 @pytest.fixture(scope="session")

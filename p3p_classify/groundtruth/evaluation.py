@@ -23,7 +23,7 @@ valid pose.  A valid pose (rotation, positive depths, residual <= ``residual_tol
 exact input up to that residual, which is what lying on the curve of solutions means here.
 
 >>> import numpy as np
->>> from p3p_classify.groundtruth.dataset import dataset
+>>> from p3p_classify.groundtruth.datasets import dataset
 >>> data = dataset(["generic"], n=2, seed=0, rounding=False)
 >>> def nothing(bearings, world):
 ...     return []
@@ -198,7 +198,7 @@ def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None
     matching, duplicates and spurious poses.  Returns a :class:`Report`.
     """
     if isinstance(data, str):
-        from p3p_classify.groundtruth.dataset import load_dataset
+        from p3p_classify.groundtruth.datasets import load_dataset
         data = load_dataset(data)
     tols = sorted((float(t) for t in tols), reverse=True)
     if not tols or any(not (t > 0) for t in tols):

@@ -4,7 +4,7 @@ import pytest
 
 from p3p_classify.errors import InputError
 from p3p_classify.geometry.pose import rodrigues
-from p3p_classify.groundtruth.evaluate import evaluate, tol_key
+from p3p_classify.groundtruth.evaluation import evaluate, tol_key
 from p3p_classify.groundtruth.peers import rotation_from_rvec
 from tests.conftest import as_float, record_truth_arrays
 

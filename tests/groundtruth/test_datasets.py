@@ -6,7 +6,7 @@ import pytest
 from flint import fmpq
 
 from p3p_classify.errors import InputError
-from p3p_classify.groundtruth.dataset import dataset, load_dataset, pose_distance, write_dataset
+from p3p_classify.groundtruth.datasets import dataset, load_dataset, pose_distance, write_dataset
 from p3p_classify.table.polynomials import condition_value
 from tests.conftest import rational
 
