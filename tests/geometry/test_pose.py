@@ -69,3 +69,15 @@ def test_rodrigues_at_every_angle(angle):
         R = np.eye(3) + np.sin(angle) * Kx + (1 - np.cos(angle)) * Kx @ Kx
         rvec = rodrigues(R)
         assert min(np.abs(rvec - angle * k).max(), np.abs(rvec + angle * k).max() if angle == np.pi else 1) < 1e-12
+
+
+def test_tight_uses_the_shared_digit_rules():
+    from flint import arb
+    from p3p_classify.exact.precision import accuracy_bits, bits_for_digits
+    from p3p_classify.geometry.pose import _tight
+    need = accuracy_bits(10)
+    assert _tight([arb(3, arb(3) * arb(2) ** -(need + 2))], 10)          # relative accuracy >= accuracy_bits
+    assert not _tight([arb(3, arb(3) * arb(2) ** -(need - 2))], 10)
+    tiny = arb(2) ** -bits_for_digits(13)
+    assert _tight([arb(0, tiny / 2)], 10) and not _tight([arb(0, tiny * 2)], 10)   # near 0: absolute 10^-13
+    assert not _tight([arb("inf")], 10) and _tight([fmpq(1, 3)], 10)
