@@ -10,7 +10,20 @@ exact), and nothing in the layers imports it.
 * :mod:`.evaluation`: per solver x kind (x stratum) metrics, returned as data;
 * :mod:`.report`: the terminal table, Markdown, JSON and plots of an evaluation.
 """
-from p3p_classify.groundtruth.datasets import dataset, load_dataset, write_dataset
-from p3p_classify.groundtruth.evaluation import evaluate
+from importlib import import_module
 
 __all__ = ["dataset", "load_dataset", "write_dataset", "evaluate"]
+
+# loaded on first use: the command line builds its parser from this package's constants, and
+# the evaluation's numpy should not slow every command's start-up
+_LAZY = {"dataset": "datasets", "load_dataset": "datasets", "write_dataset": "datasets", "evaluate": "evaluation"}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        return getattr(import_module(f"p3p_classify.groundtruth.{_LAZY[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)
