@@ -207,7 +207,7 @@ def build_parser() -> argparse.ArgumentParser:
                    metavar="ROUTE", help="cross-check with another route and say so: "
                    + "; ".join(f"{k}: {v}" for k, v in ROUTES.items()) + f" (default {VERIFY_ROUTES[0]})")
     s.set_defaults(func=_cmd_solve)
-    bt = sub.add_parser("batch", help="solve a JSON-lines file of {p,q,r,a,b} objects",
+    bt = sub.add_parser("batch", help="solve a JSON-lines file of objects with keys p, q, r, a, b",
                         description="Solve a JSON-lines file: every input line, blank lines included, gets "
                                     "exactly one output line, in order.")
     bt.add_argument("input", help="the JSON-lines file, or - for standard input")
