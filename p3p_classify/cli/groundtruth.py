@@ -10,7 +10,6 @@ import json
 import sys
 
 from p3p_classify.cli.args import positive_int
-from p3p_classify.errors import P3PError, exit_code
 from p3p_classify.io.runner import add_scheduler_argument, scheduler_map
 
 __all__ = ["add_commands", "cmd_dataset", "cmd_evaluate"]
@@ -73,22 +72,12 @@ def cmd_dataset(ns) -> int:
     except GenerationFailed as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    except P3PError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return exit_code(e)
     fmt = ns.format
     if ns.output == "-" and fmt in (None, "jsonl"):
         status = write_text(ns.output, (json.dumps(r) + "\n" for r in recs))
-    else:
-        try:
-            write_dataset(recs, ns.output, fmt)
-            status = 0
-        except P3PError as e:
-            print(f"error: {e}", file=sys.stderr)
-            return exit_code(e)
-        except OSError as e:
-            print(f"error: {e}", file=sys.stderr)
-            return 1
+    else:                       # errors (P3PError, OSError) are reported by cli.app.main
+        write_dataset(recs, ns.output, fmt)
+        status = 0
     if status == 0:
         scenes = len({r["scene_id"] for r in recs})
         print(f"dataset: {len(recs)} records from {scenes} scenes ({', '.join(kinds)})", file=sys.stderr)
@@ -99,17 +88,10 @@ def cmd_evaluate(ns) -> int:
     from p3p_classify.cli.geometry import write_text
     from p3p_classify.groundtruth.datasets import load_dataset
     from p3p_classify.groundtruth.evaluation import evaluate
-    try:
-        data = load_dataset(ns.dataset)
-        report = evaluate(data, ns.solver, tols=ns.tol or (1e-4, 1e-6, 1e-9), match_tol=ns.match_tol,
-                          residual_tol=ns.residual_tol, rvec=ns.rvec,
-                          progress=_progress(_show_progress(ns.progress), "evaluate"))
-    except P3PError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return exit_code(e)
-    except OSError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    data = load_dataset(ns.dataset)         # errors (P3PError, OSError) are reported by cli.app.main
+    report = evaluate(data, ns.solver, tols=ns.tol or (1e-4, 1e-6, 1e-9), match_tol=ns.match_tol,
+                      residual_tol=ns.residual_tol, rvec=ns.rvec,
+                      progress=_progress(_show_progress(ns.progress), "evaluate"))
     if ns.json:
         text = json.dumps(report.to_dict(), indent=1) + "\n"
     elif ns.markdown:
