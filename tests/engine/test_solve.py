@@ -29,49 +29,6 @@ def test_bad_input_specific_error(bad):
         solve(bad, 1, 1, 1, 1)
 
 
-def _random_quartics(n, seed):
-    import random
-    from flint import fmpz_poly
-    rng = random.Random(seed)
-    out = []
-    while len(out) < n:
-        k = len(out) % 4
-        if k == 0:      # a rational root times a cubic
-            u, v = rng.randint(-50, 50), rng.randint(1, 50)
-            f = fmpz_poly([-u, v]) * fmpz_poly([rng.randint(-99, 99) for _ in range(4)])
-        elif k == 1:    # four rational roots
-            f = fmpz_poly([1])
-            for _ in range(4):
-                f *= fmpz_poly([-rng.randint(-30, 30), rng.randint(1, 9)])
-        else:           # wide coefficient ranges
-            f = fmpz_poly([rng.randint(-10 ** rng.randint(1, 25), 10 ** rng.randint(1, 25)) for _ in range(5)])
-        if f.degree() == 4 and f.gcd(f.derivative()).degree() == 0:
-            out.append(f)
-    return out
-
-
-def test_real_root_count_and_certified_roots_match_exact_isolation():
-    from p3p_classify.exact.algebraic import roots_of
-    from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots, real_root_count
-    certified = 0
-    for f in _random_quartics(800, seed=4):
-        coeffs = tuple(int(c) for c in reversed(f.coeffs()))
-        exact = [z for z in roots_of(f) if z.is_real]
-        count = real_root_count(*coeffs)
-        assert count is None or count == len(exact), coeffs
-        got = certified_real_roots(coeffs)
-        if got is None:
-            continue
-        certified += 1
-        assert len(got) == len(exact), coeffs
-        for (enclosure, interval), z in zip(got, exact):
-            assert interval.contains(enclosure) and enclosure.overlaps(z.real_ball(256)), coeffs
-            r = CertifiedRoot(coeffs, enclosure, interval, 144)
-            assert r.rational == z.rational and r.poly == z.poly, coeffs
-            assert r.digits(40) == z.digits(40), coeffs
-    assert certified >= 0.95 * 800
-
-
 def test_generic_scene_uses_fast_path_and_materialises_lazily():
     res = solve("1558/7029", "19506/10153", "7814/14157", "17555016908/15000696323", "777528675/15000696323")
     assert res.route == "fast path"

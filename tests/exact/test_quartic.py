@@ -28,9 +28,30 @@ def _random_quartics(n, seed):
     return out
 
 
-def test_counts_and_certified_roots_agree_with_the_exact_isolation():
+def _mixed_quartics(n, seed):
+    """Quartics with one rational root, four rational roots, or wide coefficients."""
+    rng = random.Random(seed)
+    out = []
+    while len(out) < n:
+        k = len(out) % 4
+        if k == 0:      # a rational root times a cubic
+            u, v = rng.randint(-50, 50), rng.randint(1, 50)
+            f = fmpz_poly([-u, v]) * fmpz_poly([rng.randint(-99, 99) for _ in range(4)])
+        elif k == 1:    # four rational roots
+            f = fmpz_poly([1])
+            for _ in range(4):
+                f *= fmpz_poly([-rng.randint(-30, 30), rng.randint(1, 9)])
+        else:           # wide coefficient ranges
+            f = fmpz_poly([rng.randint(-10 ** rng.randint(1, 25), 10 ** rng.randint(1, 25)) for _ in range(5)])
+        if f.degree() == 4 and f.gcd(f.derivative()).degree() == 0:
+            out.append(f)
+    return out
+
+
+@pytest.mark.parametrize("sample, n, seed, digits", [(_random_quartics, 300, 9, 60), (_mixed_quartics, 800, 4, 40)])
+def test_counts_and_certified_roots_agree_with_the_exact_isolation(sample, n, seed, digits):
     certified = 0
-    for f in _random_quartics(300, seed=9):
+    for f in sample(n, seed):
         coeffs = tuple(int(c) for c in reversed(f.coeffs()))
         exact = [z for z in roots_of(f) if z.is_real]
         assert quartic_discriminant(*coeffs) == int(f.discriminant())
@@ -45,8 +66,8 @@ def test_counts_and_certified_roots_agree_with_the_exact_isolation():
             assert interval.contains(enclosure) and enclosure.overlaps(z.real_ball(256)), coeffs
             r = CertifiedRoot(coeffs, enclosure, interval, 144)
             assert r.rational == z.rational and r.poly == z.poly, coeffs
-            assert r.digits(60) == z.digits(60), coeffs
-    assert certified >= 0.95 * 300
+            assert r.digits(digits) == z.digits(digits), coeffs
+    assert certified >= 0.95 * n
 
 
 def test_ferrari_seeds_are_close_to_the_roots():
