@@ -8,12 +8,13 @@ Q[x] of y^0, y^1, ... (``in_y`` form).
 """
 from __future__ import annotations
 
-from flint import acb, fmpq_poly
+from flint import acb, fmpq, fmpq_poly
 
 from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive
 from p3p_classify.exact.decimal import digits_of_balls, rational_digits
 from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
+from p3p_classify.table.polynomials import XY
 
 __all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
 
@@ -65,6 +66,17 @@ class Curve(str):
 
     def __repr__(self) -> str:
         return f"Curve({self.equation!r}, physical={self.physical})"
+
+    def __reduce__(self):
+        # flint's mpoly objects do not pickle; worker processes and dask send curves as
+        # the polynomial's exact terms (fmpq coefficients pickle) and rebuild them over XY
+        terms = {m: (int(c.p), int(c.q)) for m, c in self.polynomial.to_dict().items()}
+        return _curve_from_terms, (terms, self.physical)
+
+
+def _curve_from_terms(terms: dict, physical: bool) -> Curve:
+    """The :class:`Curve` with these terms ``{(i, j): (numerator, denominator)}`` (unpickling)."""
+    return Curve(XY.from_dict({m: fmpq(n, d) for m, (n, d) in terms.items()}), physical)
 
 
 class Point:

@@ -41,3 +41,14 @@ def test_y_of_x_digits_honour_a_set_cap():
     pt = _sqrt2_point(fmpq_poly([0, -1]))
     with precision_cap(200), pytest.raises(PrecisionError, match="digits of a solution"):
         _lin_digits(pt, 100)           # y alone (x's own digits raise first in pt.digits)
+
+
+def test_curves_survive_pickling_for_worker_processes():
+    # worker processes and dask pickle results; flint's mpoly objects do not pickle themselves
+    import pickle
+
+    from p3p_classify import solve
+    res = solve(-1, 1, 1, 1, 1)
+    back = pickle.loads(pickle.dumps(res.curves))
+    assert back == res.curves and [c.physical for c in back] == [c.physical for c in res.curves]
+    assert [c.polynomial for c in back] == [c.polynomial for c in res.curves]

@@ -88,8 +88,10 @@ def test_options_fov_depth_range_offset():
 
 
 def test_workers_give_the_same_records():
-    assert dataset(["generic", "K=0"], n=2, seed=4, rounding=False, workers=2) == \
-        dataset(["generic", "K=0"], n=2, seed=4, rounding=False)
+    # curve kinds too: their records carry curves, which must cross to the worker processes
+    kinds = ["generic", "K=0", "circumcircle", "coplanar rays,K=0"]
+    assert dataset(kinds, n=2, seed=4, rounding=False, workers=2) == \
+        dataset(kinds, n=2, seed=4, rounding=False)
 
 
 def test_bad_arguments():
