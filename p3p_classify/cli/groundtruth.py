@@ -10,6 +10,7 @@ import json
 import sys
 
 from p3p_classify.cli.args import positive_int
+from p3p_classify.errors import InputError
 from p3p_classify.io.runner import add_scheduler_argument, scheduler_map
 
 __all__ = ["add_commands", "cmd_dataset", "cmd_evaluate"]
@@ -75,6 +76,12 @@ def cmd_dataset(ns) -> int:
     fmt = ns.format
     if ns.output == "-" and fmt in (None, "jsonl"):
         status = write_text(ns.output, (json.dumps(r) + "\n" for r in recs))
+    elif ns.output == "-":      # npz / Parquet bytes on standard output, as gzip does: not onto a terminal
+        if sys.stdout.isatty():
+            raise InputError(f"{fmt} is binary: give -o FILE or redirect standard output")
+        write_dataset(recs, sys.stdout.buffer, fmt)
+        sys.stdout.buffer.flush()
+        status = 0
     else:                       # errors (P3PError, OSError) are reported by cli.app.main
         write_dataset(recs, ns.output, fmt)
         status = 0

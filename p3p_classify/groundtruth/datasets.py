@@ -33,6 +33,7 @@ random rotation and translation).
 """
 from __future__ import annotations
 
+import io
 import itertools
 import json
 import math
@@ -51,7 +52,7 @@ from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.table.polynomials import condition_value
 
 __all__ = ["dataset", "scene_records", "rounding_control", "pose_distance", "load_dataset", "write_dataset",
-           "MIX", "RELABEL", "ROUNDING_ANGLE_TOL"]
+           "check_records", "MIX", "RELABEL", "ROUNDING_ANGLE_TOL"]
 
 #: the blend of ``--mix``: kind -> weight (each scene draws its kind with these odds)
 MIX = {"generic": 4, "danger-cylinder": 2, **{k: 1 for k in KINDS if k not in ("generic", "danger-cylinder")}}
@@ -294,27 +295,34 @@ def _format(path: str, fmt: str | None) -> str:
 def write_dataset(records: list[dict], path_or_file, fmt: str | None = None) -> None:
     """Write records as JSON lines (default), ``.npz`` or ``.parquet`` (the ``parquet`` extra: pyarrow).
 
+    ``path_or_file``: a file name (written as named, whatever its suffix: ``fmt`` wins over the
+    suffix) or an open file (text for JSON lines, binary for npz and Parquet).
     JSON lines: one record a line.  npz: ``world``, ``bearings``, ``image_points`` and ``K`` as
     float64 arrays (records x points x coordinates), ``id``, ``scene_id``, ``true_index`` (-1 on a
     curve) as integers, ``curve`` as booleans, and every other field as one JSON text a record.
     Parquet: one row a record with the same fields, nested as in the JSON lines.
     """
-    fmt = _format(path_or_file if isinstance(path_or_file, str) else "", fmt)
-    if fmt == "jsonl":
-        if isinstance(path_or_file, str):
-            with open(path_or_file, "w", encoding="utf-8") as dst:
-                for rec in records:
-                    dst.write(json.dumps(rec) + "\n")
-        else:
-            for rec in records:
-                path_or_file.write(json.dumps(rec) + "\n")
+    named = isinstance(path_or_file, str)
+    fmt = _format(path_or_file if named else "", fmt)
+    if fmt not in ("jsonl", "npz", "parquet"):
+        raise InputError(f"unknown dataset format {fmt!r}: jsonl, npz or parquet")
+    if fmt == "parquet":
+        _pyarrow()                 # before the file is opened: a missing extra leaves no empty file
+    if not named:
+        _write_to(records, path_or_file, fmt)
         return
-    if not isinstance(path_or_file, str):
-        raise InputError(f"{fmt} needs a file name (-o FILE), not a stream")
-    if fmt == "npz":
+    with open(path_or_file, "w" if fmt == "jsonl" else "wb", **({"encoding": "utf-8"} if fmt == "jsonl" else {})) as dst:
+        _write_to(records, dst, fmt)
+
+
+def _write_to(records: list[dict], dst, fmt: str) -> None:
+    if fmt == "jsonl":
+        for rec in records:
+            dst.write(json.dumps(rec) + "\n")
+    elif fmt == "npz":
         import numpy as np
         arrays = {}
-        for key in records[0]:
+        for key in (records[0] if records else ()):
             values = [rec[key] for rec in records]
             if key in FLOAT_ARRAYS:
                 arrays[key] = np.array(values, dtype=np.float64)
@@ -326,12 +334,16 @@ def write_dataset(records: list[dict], path_or_file, fmt: str | None = None) -> 
                 arrays[key] = np.array(values, dtype=bool)
             else:
                 arrays[key] = np.array([json.dumps(v) for v in values])
-        np.savez_compressed(path_or_file, **arrays)
-    elif fmt == "parquet":
-        pa, pq = _pyarrow()
-        pq.write_table(pa.Table.from_pylist(records), path_or_file)
+        # a file object keeps numpy from appending ".npz" to the name; a zip needs a seekable
+        # file, so a pipe (standard output) gets the bytes built in memory
+        buffer = io.BytesIO()
+        np.savez_compressed(buffer, **arrays)
+        dst.write(buffer.getvalue())
     else:
-        raise InputError(f"unknown dataset format {fmt!r}: jsonl, npz or parquet")
+        pa, pq = _pyarrow()
+        buffer = io.BytesIO()
+        pq.write_table(pa.Table.from_pylist(records), buffer)
+        dst.write(buffer.getvalue())
 
 
 def _pyarrow():
@@ -343,41 +355,92 @@ def _pyarrow():
     return pa, pq
 
 
+#: the fields :func:`p3p_classify.groundtruth.evaluate` reads from every record
+NEEDED = ("id", "kind", "world", "bearings", "image_points", "K", "poses", "truth", "curve")
+
+
+def check_records(records, source: str = "the dataset") -> list[dict]:
+    """``records`` as a list, each checked to be a dataset record; an :class:`InputError` names the first that is not."""
+    records = list(records)
+    for number, rec in enumerate(records, 1):
+        where = f"{source}, record {number}"
+        if not isinstance(rec, dict):
+            raise InputError(f"{where}: not a dataset record (a JSON object), got {type(rec).__name__}")
+        missing = [k for k in NEEDED if k not in rec]
+        if missing:
+            hint = (" (this looks like `generate` output: build a dataset with `p3p-classify dataset`)"
+                    if "world" in rec and "bearings" in rec else "")
+            raise InputError(f"{where}: not a dataset record: no {', '.join(repr(k) for k in missing)}{hint}")
+        for key in ("world", "bearings"):
+            rows = rec[key]
+            if not (isinstance(rows, list) and len(rows) >= 3 and all(
+                    isinstance(row, list) and len(row) == 3
+                    and all(isinstance(c, (int, float)) and not isinstance(c, bool) for c in row) for row in rows[:3])):
+                hint = (" (exact rationals as text are `generate` output: build a dataset with `p3p-classify dataset`)"
+                        if isinstance(rows, list) and rows and isinstance(rows[0], list) and rows[0]
+                        and isinstance(rows[0][0], str) else "")
+                raise InputError(f"{where}: {key!r} must hold three float triples{hint}")
+    return records
+
+
 def load_dataset(path: str) -> list[dict]:
-    """Read a dataset written by :func:`write_dataset` (any of the three formats) as a list of records."""
-    fmt = _format(path, None)
+    """Read a dataset written by :func:`write_dataset` (any of the three formats) as a list of records.
+
+    The format comes from the file's first bytes (a zip archive: npz; ``PAR1``: Parquet; else JSON
+    lines), whatever its name; a file that is not a dataset gives an :class:`InputError` saying so.
+    """
+    with open(path, "rb") as src:    # a missing or unreadable file: the OSError, the same for every format
+        magic = src.read(4)
+    fmt = "npz" if magic == b"PK\x03\x04" else "parquet" if magic == b"PAR1" else "jsonl"
     if fmt == "npz":
-        import numpy as np
-        with np.load(path) as data:
-            keys = list(data.files)
-            cols = {k: data[k] for k in keys}
-        n = len(cols["id"])
-        out = []
-        for i in range(n):
-            rec = {}
-            for k in keys:
-                v = cols[k][i]
-                if k in FLOAT_ARRAYS:
-                    rec[k] = v.tolist()
-                elif k == "true_index":
-                    rec[k] = None if int(v) < 0 else int(v)
-                elif k in ("id", "scene_id"):
-                    rec[k] = int(v)
-                elif k == "curve":
-                    rec[k] = bool(v)
-                else:
-                    rec[k] = json.loads(str(v))
-            out.append(rec)
-        return out
+        return check_records(_load_npz(path), path)
     if fmt == "parquet":
         _, pq = _pyarrow()
-        return pq.read_table(path).to_pylist()
+        try:
+            table = pq.read_table(path)
+        except Exception as e:          # pyarrow's ArrowInvalid and friends: not a Parquet file
+            raise InputError(f"{path}: not a Parquet dataset: {e}") from None
+        return check_records(table.to_pylist(), path)
     out = []
     with open(path, encoding="utf-8") as src:
-        for number, line in enumerate(src, 1):
-            if line.strip():
-                try:
-                    out.append(json.loads(line))
-                except json.JSONDecodeError as e:
-                    raise InputError(f"{path}:{number}: not JSON: {e.msg}") from None
+        try:
+            for number, line in enumerate(src, 1):
+                if line.strip():
+                    try:
+                        out.append(json.loads(line))
+                    except json.JSONDecodeError as e:
+                        raise InputError(f"{path}:{number}: not JSON: {e.msg}") from None
+        except UnicodeDecodeError:
+            raise InputError(f"{path}: not a dataset (neither JSON lines, nor .npz, nor Parquet)") from None
+    return check_records(out, path)
+
+
+def _load_npz(path: str) -> list[dict]:
+    import zipfile
+
+    import numpy as np
+    try:
+        with np.load(path) as data:      # allow_pickle stays off: a dataset holds no Python objects
+            keys = list(data.files)
+            cols = {k: data[k] for k in keys}
+    except (ValueError, OSError, zipfile.BadZipFile) as e:
+        raise InputError(f"{path}: not an .npz dataset: {e}") from None
+    if "id" not in cols:
+        raise InputError(f"{path}: not an .npz dataset: no 'id' array")
+    out = []
+    for i in range(len(cols["id"])):
+        rec = {}
+        for k in keys:
+            v = cols[k][i]
+            if k in FLOAT_ARRAYS:
+                rec[k] = v.tolist()
+            elif k == "true_index":
+                rec[k] = None if int(v) < 0 else int(v)
+            elif k in ("id", "scene_id"):
+                rec[k] = int(v)
+            elif k == "curve":
+                rec[k] = bool(v)
+            else:
+                rec[k] = json.loads(str(v))
+        out.append(rec)
     return out

@@ -197,9 +197,8 @@ def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None
     user callables return (rvec, tvec).  ``match_tol`` (default: the middle tolerance) decides
     matching, duplicates and spurious poses.  Returns a :class:`Report`.
     """
-    if isinstance(data, str):
-        from p3p_classify.groundtruth.datasets import load_dataset
-        data = load_dataset(data)
+    from p3p_classify.groundtruth.datasets import check_records, load_dataset
+    data = load_dataset(data) if isinstance(data, str) else check_records(data)
     tols = sorted((float(t) for t in tols), reverse=True)
     if not tols or any(not (t > 0) for t in tols):
         raise InputError(f"tolerances must be positive numbers, got {tols}")

@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
+import sys
 from dataclasses import dataclass
 from typing import Callable
 
@@ -108,6 +110,23 @@ def _user(name: str, fn: Callable, rvec: bool) -> Solver:
     return Solver(name, call, convert)
 
 
+def _import(module: str):
+    """Import ``module``; one not on the path is looked for in the current directory too.
+
+    ``python -m`` and tools such as uvicorn put the current directory on the path; an installed
+    ``p3p-classify`` script does not, so ``--solver mysolver:solve`` beside ``mysolver.py`` would
+    otherwise fail.
+    """
+    try:
+        return importlib.import_module(module)
+    except ModuleNotFoundError as e:
+        here = os.getcwd()
+        if e.name != module.partition(".")[0] or here in sys.path:
+            raise
+        sys.path.insert(0, here)
+        return importlib.import_module(module)
+
+
 def get_solver(spec, rvec: bool = False) -> Solver:
     """A :class:`Solver` from a built-in name, ``module:function``, a callable, or a (name, callable) pair."""
     if isinstance(spec, Solver):
@@ -122,7 +141,7 @@ def get_solver(spec, rvec: bool = False) -> Solver:
     if not sep or not module or not attr:
         raise InputError(f"unknown solver {spec!r}: give one of {', '.join(BUILTIN)} or module:function")
     try:
-        fn = getattr(importlib.import_module(module), attr)
+        fn = getattr(_import(module), attr)
     except (ImportError, AttributeError) as e:
         raise InputError(f"cannot load solver {spec!r}: {e}") from None
     if not callable(fn):

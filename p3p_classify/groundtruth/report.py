@@ -5,6 +5,8 @@ missed at the middle tolerance because the float64 input itself has no exact sol
 the rounding control), recovered (percent of exact poses matched), spurious poses per scene split as
 nan / invalid / unmatched, duplicates per scene, the median rotation error of the pose nearest the
 truth, and the median time of one call.  Curve scenes are listed apart: they are not scored.
+Calls that raised (or returned something that is not a list of poses) are counted as returning
+nothing and named below the table, so a broken solver does not pass for a weak one.
 """
 from __future__ import annotations
 
@@ -44,6 +46,15 @@ def _curve_lines(report) -> list[str]:
     return out
 
 
+def _error_lines(report) -> list[str]:
+    out = []
+    for r in report.rows:
+        if r.get("errors"):
+            out.append(f"{r['solver']} on {r['kind']}: {r['errors']} of {r['n'] + r['curve_n']} calls raised an "
+                       "exception or returned something that is not a list of (R, t); counted as returning no pose")
+    return out
+
+
 def text_table(report, by_stratum: bool = False) -> str:
     """Aligned columns for a terminal, then the curve scenes and a legend."""
     header, rows = table_rows(report, by_stratum)
@@ -51,7 +62,7 @@ def text_table(report, by_stratum: bool = False) -> str:
     text = header.index("n")
     fmt = lambda cells: "  ".join(c.rjust(w) if i >= text else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))  # noqa: E731
     lines = [fmt(header), fmt(["-" * w for w in widths])] + [fmt(r) for r in rows]
-    lines += _curve_lines(report)
+    lines += _error_lines(report) + _curve_lines(report)
     lines.append(f"found/input/recovered in percent of the n scored scenes; nan/invalid/unmatched/dup per scene "
                  f"(matched at {report.match_tol}); input = misses at {report.match_tol} explained by the float64 input")
     return "\n".join(lines)
@@ -63,9 +74,9 @@ def markdown(report, by_stratum: bool = False) -> str:
     text = header.index("n")
     lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" if i < text else "---:" for i in range(len(header))) + "|"]
     lines += ["| " + " | ".join(r) + " |" for r in rows]
-    curves = _curve_lines(report)
-    if curves:
-        lines += [""] + [f"- {c}" for c in curves]
+    notes = _error_lines(report) + _curve_lines(report)
+    if notes:
+        lines += [""] + [f"- {c}" for c in notes]
     return "\n".join(lines) + "\n"
 
 

@@ -36,3 +36,23 @@ def test_evaluate_table_and_errors(tmp_path):
     assert r.returncode == 2 and r.stderr.startswith("error: unknown solver")
     r = run_cli("dataset", "--kind", "nope")
     assert r.returncode == 2 and "'generic'" in r.stderr
+
+
+def test_binary_dataset_on_standard_output(tmp_path):
+    import subprocess
+    import sys
+    for fmt, magic in (("npz", b"PK\x03\x04"), ("parquet", b"PAR1")):
+        r = subprocess.run([sys.executable, "-m", "p3p_classify", "dataset", "-n", "2", "--no-rounding",
+                            "--format", fmt], capture_output=True, timeout=600)
+        assert r.returncode == 0 and r.stdout[:4] == magic, r.stderr
+        path = tmp_path / f"out-{fmt}"
+        path.write_bytes(r.stdout)
+        r = run_cli("evaluate", path, "--solver", "poselib")
+        assert r.returncode == 0 and "poselib  generic  2" in r.stdout, r.stderr
+
+
+def test_evaluate_on_a_generate_file_is_an_input_error(tmp_path):
+    scenes = tmp_path / "scenes.jsonl"
+    assert run_cli("generate", "-n", "2", "-o", scenes).returncode == 0
+    r = run_cli("evaluate", scenes, "--solver", "poselib")
+    assert r.returncode == 2 and "generate` output" in r.stderr and "internal" not in r.stderr

@@ -125,3 +125,41 @@ def test_every_kind_builds_a_consistent_record():
             assert r["curve"]
         if not r["curve"]:
             assert r["rounding"]["distance"] is not None
+
+
+def test_binary_formats_go_to_streams_and_to_any_name(small, tmp_path):
+    pytest.importorskip("pyarrow")
+    import io
+    for fmt in ("npz", "parquet"):
+        buf = io.BytesIO()
+        write_dataset(small[:3], buf, fmt)
+        named = tmp_path / f"d.{fmt}.bin"             # fmt wins over the suffix; numpy adds no ".npz"
+        write_dataset(small[:3], str(named), fmt)
+        assert named.read_bytes()[:4] == buf.getvalue()[:4] and not (tmp_path / f"d.{fmt}.bin.npz").exists()
+        back = load_dataset(str(named))                # read by its content, whatever its name
+        assert [r["id"] for r in back] == [r["id"] for r in small[:3]]
+
+
+def test_files_that_are_not_datasets_are_refused_in_words(tmp_path):
+    cases = {
+        "generate.jsonl": json.dumps({"id": 0, "kind": "generic", "world": [["1", "0", "0"]] * 3,
+                                      "bearings": [["1", "0", "0"]] * 3}) + "\n",
+        "other.jsonl": '{"x": 1}\n',
+        "list.jsonl": "[1, 2]\n",
+    }
+    for name, text in cases.items():
+        (tmp_path / name).write_text(text)
+    with pytest.raises(InputError, match="generate` output"):
+        load_dataset(str(tmp_path / "generate.jsonl"))
+    with pytest.raises(InputError, match="no 'id'"):
+        load_dataset(str(tmp_path / "other.jsonl"))
+    with pytest.raises(InputError, match="not a dataset record"):
+        load_dataset(str(tmp_path / "list.jsonl"))
+    (tmp_path / "junk.npz").write_bytes(b"PK\x03\x04" + bytes(60))
+    with pytest.raises(InputError, match="not an .npz dataset"):
+        load_dataset(str(tmp_path / "junk.npz"))
+    (tmp_path / "junk.bin").write_bytes(bytes(range(128, 256)))
+    with pytest.raises(InputError, match="not a dataset"):
+        load_dataset(str(tmp_path / "junk.bin"))
+    with pytest.raises(FileNotFoundError):
+        load_dataset(str(tmp_path / "missing.parquet"))

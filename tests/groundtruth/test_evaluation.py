@@ -121,3 +121,22 @@ def test_bad_solver_names():
         evaluate([], ["nope"])
     with pytest.raises(InputError, match="cannot load"):
         evaluate([], ["no_such_module_xyz:f"])
+
+
+def test_a_solver_module_in_the_current_directory_is_found(small, tmp_path, monkeypatch):
+    # an installed p3p-classify script does not put the current directory on sys.path
+    (tmp_path / "solver_beside_me.py").write_text("def solve(bearings, world):\n    return []\n")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr("sys.path", [p for p in __import__("sys").path if p not in ("", str(tmp_path))])
+    rows = _rows(evaluate(small[:2], ["solver_beside_me:solve"]))
+    assert rows["generic"]["found"]["1e-04"] == 0.0
+
+
+def test_a_broken_solver_is_named_below_the_table(small):
+    def broken(bearings, world):
+        raise RuntimeError("boom")
+    rep = evaluate(small[:6], [broken, lambda b, w: []])
+    notes = [ln for ln in rep.table().splitlines() if "calls raised" in ln]
+    assert notes == ["broken on generic: 6 of 6 calls raised an exception or returned something that is not a "
+                     "list of (R, t); counted as returning no pose"]
+    assert "- broken on generic: 6 of 6 calls raised" in rep.markdown()
