@@ -9,7 +9,10 @@ The layers, from the bottom up (each imports only the ones before it): ``errors`
 -> ``table`` -> ``verify`` -> ``engine`` -> ``geometry`` -> ``io`` -> ``cli``; the tools
 ``derive``, ``errata`` and ``research`` sit beside them and are imported by nothing in the layers.
 
-The geometry names load on first use, which keeps ``batch`` start-up light.
+Beside them, three entry points of the tools: :func:`dataset` and :func:`evaluate` (ground
+truth for float solvers, :mod:`p3p_classify.groundtruth`) and :func:`catalogue` (the catalogue of
+strata, :mod:`p3p_classify.research.catalogue`).  These and the geometry names load on first use,
+which keeps ``batch`` start-up light.
 
 >>> from p3p_classify import solve, classify
 >>> classify(0, "1/2", 0, "1/3", "2/3").components
@@ -41,16 +44,30 @@ from p3p_classify.engine.solve import SolveResult, solve
 from p3p_classify.errors import GeometryError, InputError, InternalError, P3PError, PrecisionError
 
 __all__ = ["solve", "classify", "scene", "solve_scene", "SolveResult", "Classification", "Scene", "SceneResult",
-           "Pose", "P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError"]
+           "Pose", "P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError",
+           "dataset", "evaluate", "catalogue"]
 __version__ = "0.1.0"
 
 _LAZY = {"scene": "p3p_classify.geometry.scenes", "Scene": "p3p_classify.geometry.scenes",
          "solve_scene": "p3p_classify.geometry.pose", "SceneResult": "p3p_classify.geometry.pose",
-         "Pose": "p3p_classify.geometry.pose"}
+         "Pose": "p3p_classify.geometry.pose",
+         "dataset": "p3p_classify.groundtruth.datasets", "evaluate": "p3p_classify.groundtruth.evaluation"}
+
+
+def catalogue() -> list[dict]:
+    """The catalogue of strata and their intersections (``data/catalogue.jsonl``), one dict a row.
+
+    See :mod:`p3p_classify.research.catalogue` for the fields and how the file is made.
+
+    >>> rows = catalogue()
+    >>> any(row["stratum"] == "generic" for row in rows)
+    True
+    """
+    return import_module("p3p_classify.research.catalogue").load()
 
 
 def __getattr__(name):
-    """The geometry names, imported on first use."""
+    """The geometry names and the ground-truth entry points, imported on first use."""
     if name in _LAZY:
         return getattr(import_module(_LAZY[name]), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
