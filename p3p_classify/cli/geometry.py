@@ -13,7 +13,7 @@ import sys
 
 from p3p_classify.cli.args import positive_int
 from p3p_classify.io.jsonl import exact_value, record
-from p3p_classify.io.runner import add_stream_arguments, run
+from p3p_classify.io.runner import add_scheduler_argument, add_stream_arguments, run, scheduler_map
 from p3p_classify.exact.rationals import InputError, to_rational
 from p3p_classify.geometry.generator import KINDS
 
@@ -139,12 +139,13 @@ def cmd_pose_batch(ns) -> int:
 
 
 def cmd_generate(ns) -> int:
-    from p3p_classify.geometry.generator import GenerationFailed, generate
+    from p3p_classify.geometry.generator import GenerationFailed, scenes
     rng = random.Random(ns.seed)
 
     def lines():
-        for i in range(ns.n):
-            rec = {"id": i, **generate(ns.kind, rng, perturb=ns.perturb)}
+        found = scenes(ns.kind, ns.n, rng, perturb=ns.perturb, mapper=scheduler_map(ns.scheduler))
+        for i, scene_rec in enumerate(found):
+            rec = {"id": i, **scene_rec}
             if ns.points == 3:
                 rec["world"], rec["bearings"] = rec["world"][:3], rec["bearings"][:3]
             yield json.dumps(rec) + "\n"
@@ -183,4 +184,5 @@ def add_commands(sub) -> None:
     g.add_argument("--points", type=int, choices=(3, 4), default=4, help="4 (default) includes the fourth point D; 3 drops it")
     g.add_argument("--perturb", type=to_rational, default=None,
                    help="move C along its ray by the factor 1 + EPS (near-degenerate family)")
+    add_scheduler_argument(g)           # the exact solves on the cluster; the random draws stay here
     g.set_defaults(func=cmd_generate)

@@ -42,6 +42,7 @@ reason.
 from __future__ import annotations
 
 import random as _random
+from typing import NamedTuple
 
 from flint import fmpq, fmpq_mpoly_ctx, fmpq_poly
 
@@ -56,7 +57,7 @@ from p3p_classify.table.polynomials import condition_value, full_polynomial
 from p3p_classify.table.formulas import cosine_parameters, v_value
 from p3p_classify.engine.points import exact_form
 
-__all__ = ["generate", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
+__all__ = ["generate", "scenes", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
 
 
 class GenerationFailed(RuntimeError):
@@ -216,8 +217,19 @@ def _approx_unit(m):
     return near_unit(m, 3)[0]
 
 
+class _Draft(NamedTuple):
+    """One attempt after its last random draw: what :func:`_complete` needs (no generator state)."""
+    kind: str
+    units: list
+    depths: list
+    R: tuple
+    t: tuple
+    perturb: object
+    extra: dict | None
+
+
 def _finish(kind, units, depths, rng, perturb=None, extra=None):
-    """Camera-frame bearings + depths -> world scene with exact truth and all exact solutions."""
+    """Camera-frame bearings + depths -> the attempt's last random draws (D, the pose): a :class:`_Draft`."""
     V = _view_rotation(units[:3])
     units = [la.matvec(V, u) for u in units]
     if any(u[2] <= 0 for u in units):
@@ -228,9 +240,17 @@ def _finish(kind, units, depths, rng, perturb=None, extra=None):
     if len(units) == 3:                                  # fourth point D, generic
         units.append(_forward(rng))
         depths.append(_rat(rng, 2, 8))
-    cam = [la.scale(d, u) for d, u in zip(depths, units)]
     R = _random_rotation(rng)
     t = tuple(_rat(rng, -2, 2, 8) for _ in range(3))
+    return _Draft(kind, units, depths, R, t, perturb, extra)
+
+
+def _complete(draft: _Draft):
+    """A draft -> world scene with exact truth and all exact solutions, or None (not a fair sample).
+
+    Uses no random numbers, so it may run anywhere, in any order (``scenes(..., mapper=...)``)."""
+    kind, units, depths, R, t, perturb, extra = draft
+    cam = [la.scale(d, u) for d, u in zip(depths, units)]
     Rt = la.transpose(R)
     world = [la.matvec(Rt, la.sub(P, t)) for P in cam]
     try:
@@ -396,9 +416,7 @@ def _danger(rng, perturb):
     return _cylinder("danger-cylinder", rng, perturb, on_circle=False)
 
 
-def generate(kind: str, rng: _random.Random | None = None, perturb=None, attempts: int = 2000) -> dict:
-    """One exact scene of ``kind`` (see :data:`KINDS`) with its exact solutions and true pose index."""
-    rng = rng or _random.Random()
+def _check(kind: str, perturb):
     if perturb is not None:
         perturb = fmpq(perturb) if isinstance(perturb, (int, fmpq)) else to_rational(perturb, "perturb")
         if perturb <= -1:
@@ -406,17 +424,84 @@ def generate(kind: str, rng: _random.Random | None = None, perturb=None, attempt
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; choose from {', '.join(KINDS)}"
                          + (f" ({kind}: {UNREACHABLE[kind]})" if kind in UNREACHABLE else ""))
-    for _ in range(attempts):
-        if kind == "generic":
-            rec = _generic(rng, perturb)
-        elif kind == "danger-cylinder":
-            rec = _danger(rng, perturb)
-        elif kind == "circumcircle":
-            rec = _cylinder("circumcircle", rng, perturb, on_circle=True)
-        elif kind == "a0=0":
-            rec = _a0(rng, perturb)
-        else:
-            rec = _stratum(kind, rng, perturb)
-        if rec is not None:
-            return rec
-    raise GenerationFailed(f"no {kind} scene found in {attempts} attempts")
+    return perturb
+
+
+def _draw(kind, rng, perturb):
+    """One attempt's random draws: a :class:`_Draft`, or None (rejected before its last draw)."""
+    if kind == "generic":
+        return _generic(rng, perturb)
+    if kind == "danger-cylinder":
+        return _danger(rng, perturb)
+    if kind == "circumcircle":
+        return _cylinder("circumcircle", rng, perturb, on_circle=True)
+    if kind == "a0=0":
+        return _a0(rng, perturb)
+    return _stratum(kind, rng, perturb)
+
+
+def _complete_chunk(drafts) -> list:
+    """Worker: the records (or None) of a chunk of drafts (None: an attempt rejected while drawing)."""
+    return [None if d is None else _complete(d) for d in drafts]
+
+
+def _stream(kind, rng, perturb, n, attempts, mapper, chunk):
+    """``n`` records: the attempts are drawn here, in order, ``chunk`` at a time, completed by
+    ``mapper(_complete_chunk, chunks)`` (an ordered map) and taken in order, so the records are the
+    ones the one-by-one loop finds; attempts drawn ahead of the last record are simply dropped.
+    ``attempts`` failures in a row end with :class:`GenerationFailed`."""
+    if attempts < 1:
+        raise GenerationFailed(f"no {kind} scene found in {attempts} attempts")
+    failure = []
+
+    def chunks():
+        while True:
+            block = []
+            try:
+                while len(block) < chunk:
+                    block.append(_draw(kind, rng, perturb))
+            except Exception as e:              # raised in its turn, after the attempts before it
+                failure.append(e)
+                if block:
+                    yield block
+                return
+            yield block
+    if n < 1:
+        return
+    done = misses = 0
+    for recs in mapper(_complete_chunk, chunks()):
+        for rec in recs:
+            if rec is None:
+                misses += 1
+                if misses == attempts:
+                    raise GenerationFailed(f"no {kind} scene found in {attempts} attempts")
+                continue
+            yield rec
+            done, misses = done + 1, 0
+            if done == n:
+                return
+    raise failure[0]
+
+
+def generate(kind: str, rng: _random.Random | None = None, perturb=None, attempts: int = 2000) -> dict:
+    """One exact scene of ``kind`` (see :data:`KINDS`) with its exact solutions and true pose index."""
+    rng = rng or _random.Random()
+    perturb = _check(kind, perturb)
+    return next(_stream(kind, rng, perturb, 1, attempts, map, 1))
+
+
+def scenes(kind: str, n: int, rng: _random.Random | None = None, perturb=None, attempts: int = 2000,
+           mapper=None, chunk: int = 64):
+    """``n`` scenes of ``kind``, lazily: the records of ``n`` calls of :func:`generate` with ``rng``.
+
+    ``mapper``: an ordered ``map(fn, chunks)`` (``--scheduler``: :func:`p3p_classify.io.runner.scheduler_map`)
+    that completes ``chunk`` attempts per call elsewhere (the exact solve); the random draws stay
+    here, in order, so the records are the same bytes; ``rng`` is then drawn past the last record.
+    """
+    rng = rng or _random.Random()
+    perturb = _check(kind, perturb)
+    if mapper is None:
+        for _ in range(n):
+            yield generate(kind, rng, perturb, attempts)
+        return
+    yield from _stream(kind, rng, perturb, n, attempts, mapper, chunk)
