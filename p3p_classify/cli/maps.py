@@ -56,6 +56,7 @@ def _border_list(slice_) -> list:
 def cmd_map(ns) -> int:
     from p3p_classify.cli.research import check_output_path, progress_bar, save_figure, use_file_backend, write_text
     from p3p_classify.errors import P3PError, exit_code
+    from p3p_classify.io.runner import scheduler_map
     from p3p_classify.research.maps import count_map
     try:
         check_output_path(ns.output, "-o")
@@ -74,6 +75,8 @@ def cmd_map(ns) -> int:
         if ns.borders:
             write_text(ns.borders, json.dumps(_border_list(slice_), indent=2) + "\n")
         if ns.partition:
+            if ns.scheduler:
+                raise InputError("--scheduler spreads the rows of the grid; --partition runs in this process")
             from p3p_classify.research.slices import partition
             cells = partition(slice_, ns.x[1:3], ns.y[1:3], progress=progress_bar(show))
             write_text(ns.output, json.dumps({"x": ns.x[0], "y": ns.y[0], "fixed": fixed,
@@ -82,7 +85,7 @@ def cmd_map(ns) -> int:
                   file=sys.stderr)
             return 0
         m = count_map(fixed, (ns.x[0], ns.x[1], ns.x[2], nx), (ns.y[0], ns.y[1], ns.y[2], ny), ns.count,
-                      progress=progress_bar(show))
+                      progress=progress_bar(show), mapper=scheduler_map(ns.scheduler))
         write_text(ns.output, m.to_csv())
         if ns.png:
             from p3p_classify.research.slices import plot_borders
@@ -101,6 +104,7 @@ def cmd_map(ns) -> int:
 
 def add_commands(sub) -> None:
     from p3p_classify.cli import research as cli_research
+    from p3p_classify.io.runner import add_scheduler_argument
     cli_research.add_commands(sub)      # family, catalogue
     mp = sub.add_parser("map", help="exact solution-count map over a grid of two parameters")
     mp.add_argument("--fixed", required=True, metavar="p=..,q=..,r=..",
@@ -117,4 +121,5 @@ def add_commands(sub) -> None:
                          "constant count, each with an exact sample point and its counts")
     mp.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
+    add_scheduler_argument(mp)          # one task per row of the grid
     mp.set_defaults(func=cmd_map)

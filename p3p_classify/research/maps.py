@@ -97,11 +97,26 @@ def _cell(res, count: str):
     return sum(1 for pt in res.points if (pt.multiplicity or 1) >= 2)
 
 
-def count_map(base: dict, x_axis, y_axis, count: str = "physical", progress=None) -> CountMap:
+def _row(task):
+    """One row of a map (a worker's chunk): (counts, components, the x values on a curve)."""
+    fixed, xn, xv, yn, y, count = task
+    from p3p_classify.engine.solve import solve_point
+    row, comps, infinite = [], [], []
+    for x in xv:
+        point = dict(fixed, **{xn: x, yn: y})
+        res = solve_point(tuple(point[k] for k in PARAMETERS))
+        row.append(_cell(res, count))
+        comps.append(tuple(res.components))
+        if res.infinite:
+            infinite.append(x)
+    return row, comps, infinite
+
+
+def count_map(base: dict, x_axis, y_axis, count: str = "physical", progress=None, mapper=None) -> CountMap:
     """Exact counts over a grid.  ``base`` fixes the three other parameters;
     ``x_axis`` / ``y_axis`` are (name, lo, hi, n) or (name, [values]).  ``progress(done, total)``
-    is called after each row."""
-    from p3p_classify.engine.solve import solve_point
+    is called after each row.  ``mapper``: an ordered ``map(fn, rows)`` that solves the rows
+    elsewhere (``--scheduler``: :func:`p3p_classify.io.runner.scheduler_map`); the same map."""
     if count not in COUNTS:
         raise InputError(f"count must be one of {', '.join(COUNTS)}, got {count!r}")
     axes = []
@@ -120,17 +135,11 @@ def count_map(base: dict, x_axis, y_axis, count: str = "physical", progress=None
     if missing or extra:
         raise InputError(f"base must fix exactly the parameters not on an axis: missing {missing}, extra {extra}")
     out = CountMap(xn, xv, yn, yv, count, {k: str(v) for k, v in fixed.items()})
-    for y in yv:
-        row, comps = [], []
-        for x in xv:
-            point = dict(fixed, **{xn: x, yn: y})
-            res = solve_point(tuple(point[k] for k in PARAMETERS))
-            row.append(_cell(res, count))
-            comps.append(tuple(res.components))
-            if res.infinite:
-                out.infinite.append((x, y))
+    tasks = ((fixed, xn, xv, yn, y, count) for y in yv)
+    for (row, comps, infinite), y in zip((mapper or map)(_row, tasks), yv):     # the rows in order
         out.counts.append(row)
         out.components.append(comps)
+        out.infinite.extend((x, y) for x in infinite)
         if progress:
             progress(len(out.counts), len(yv))
     return out
