@@ -90,7 +90,7 @@ def cmd_evaluate(ns) -> int:
     from p3p_classify.groundtruth.evaluation import evaluate
     data = load_dataset(ns.dataset)         # errors (P3PError, OSError) are reported by cli.app.main
     report = evaluate(data, ns.solver, tols=ns.tol or (1e-4, 1e-6, 1e-9), match_tol=ns.match_tol,
-                      residual_tol=ns.residual_tol, rvec=ns.rvec,
+                      residual_tol=ns.residual_tol, rvec=ns.rvec, mapper=scheduler_map(ns.scheduler),
                       progress=_progress(_show_progress(ns.progress), "evaluate"))
     if ns.json:
         text = json.dumps(report.to_dict(), indent=1) + "\n"
@@ -164,4 +164,5 @@ def add_commands(sub) -> None:
     e.add_argument("--plots", metavar="DIR", help="write found-rate bars and error plots (PNG) to DIR")
     e.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                    help="progress on stderr (auto: when stderr is a terminal)")
+    add_scheduler_argument(e)           # each solver call is timed on the worker that makes it
     e.set_defaults(func=cmd_evaluate)

@@ -46,6 +46,8 @@ __all__ = ["evaluate", "Report", "tol_key", "DEFAULT_TOLS", "score_scene"]
 
 DEFAULT_TOLS = (1e-4, 1e-6, 1e-9)
 QUANTILES = (("median", 0.5), ("p90", 0.9), ("p99", 0.99), ("max", 1.0))
+#: records per task on a cluster (``mapper``)
+CHUNK = 128
 
 
 def tol_key(tol: float) -> str:
@@ -188,14 +190,46 @@ class Report:
         return markdown(self, by_stratum)
 
 
+def _score_record(rec, solvers, tols, match_tol, residual_tol):
+    """Every solver on one record: ([(solver name, score, seconds of its call)], seconds in the
+    calls, seconds around them).  The calls are timed here, where they run (a worker on a cluster)."""
+    start = time.perf_counter()
+    inputs = inputs_of(rec)
+    results, spent = [], 0.0
+    for solver in solvers:
+        t0 = time.perf_counter()
+        try:
+            raw = solver.call(inputs)
+            elapsed = time.perf_counter() - t0
+            returned = solver.convert(raw)
+            error = 0
+        except Exception:                 # a peer that raises on one scene is counted, not fatal
+            elapsed, returned, error = time.perf_counter() - t0, [], 1
+        spent += elapsed
+        score = score_scene(rec, returned, tols, match_tol, residual_tol)
+        score["error"] = error
+        results.append((solver.name, score, elapsed))
+    return results, spent, time.perf_counter() - start - spent
+
+
+def _score_chunk(job) -> list:
+    """Worker: :func:`_score_record` for a chunk of records, with the solvers built here from their specs."""
+    specs, rvec, recs, tols, match_tol, residual_tol = job
+    solvers = [get_solver(s, rvec) for s in specs]
+    return [_score_record(rec, solvers, tols, match_tol, residual_tol) for rec in recs]
+
+
 def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None, residual_tol: float = 1e-6,
-             rvec: bool = False, progress=None) -> Report:
+             rvec: bool = False, progress=None, mapper=None) -> Report:
     """Run every solver on every record of ``data`` (a path or a list of records) and score it.
 
     ``solvers``: built-in names (``opencv-p3p``, ``opencv-ap3p``, ``poselib``), ``module:function``
     strings, callables ``f(bearings, world) -> [(R, t), ...]`` or (name, callable) pairs; ``rvec``:
     user callables return (rvec, tvec).  ``match_tol`` (default: the middle tolerance) decides
-    matching, duplicates and spurious poses.  Returns a :class:`Report`.
+    matching, duplicates and spurious poses.  ``mapper``: an ordered ``map(fn, chunks)`` that scores
+    :data:`CHUNK` records per call elsewhere (``--scheduler``: :func:`p3p_classify.io.runner.scheduler_map`;
+    a ``module:function`` solver must then be importable there); every call is still timed where it
+    runs.  Returns a :class:`Report`.
     """
     if isinstance(data, str):
         from p3p_classify.groundtruth.datasets import load_dataset
@@ -204,36 +238,28 @@ def evaluate(data, solvers, *, tols=DEFAULT_TOLS, match_tol: float | None = None
     if not tols or any(not (t > 0) for t in tols):
         raise InputError(f"tolerances must be positive numbers, got {tols}")
     match_tol = tols[len(tols) // 2] if match_tol is None else float(match_tol)
-    solvers = [get_solver(s, rvec) for s in solvers]
+    specs = list(solvers)
+    solvers = [get_solver(s, rvec) for s in specs]
     if not solvers:
         raise InputError("give at least one solver")
     names = [s.name for s in solvers]
     if len(set(names)) != len(names):
         raise InputError(f"solver names repeat: {names}")
+    if mapper is None:
+        scored = (_score_record(rec, solvers, tols, match_tol, residual_tol) for rec in data)
+    else:                                      # the solvers are built again where they run, from the specs
+        jobs = ((specs, rvec, data[i:i + CHUNK], tols, match_tol, residual_tol) for i in range(0, len(data), CHUNK))
+        scored = (one for block in mapper(_score_chunk, jobs) for one in block)
     per = {}                                   # (solver, kind, stratum) -> (scores, times)
     solver_time = overhead = 0.0
-    for k, rec in enumerate(data):
-        start = time.perf_counter()
-        inputs = inputs_of(rec)
+    for k, ((results, spent, over), rec) in enumerate(zip(scored, data)):      # in the order of the records
         stratum = ",".join(rec.get("vanishing") or ()) or "none"
-        spent = 0.0
-        for solver in solvers:
-            t0 = time.perf_counter()
-            try:
-                raw = solver.call(inputs)
-                elapsed = time.perf_counter() - t0
-                returned = solver.convert(raw)
-                error = 0
-            except Exception:                 # a peer that raises on one scene is counted, not fatal
-                elapsed, returned, error = time.perf_counter() - t0, [], 1
-            spent += elapsed
-            score = score_scene(rec, returned, tols, match_tol, residual_tol)
-            score["error"] = error
-            scores, times = per.setdefault((solver.name, rec["kind"], stratum), ([], []))
+        for name, score, elapsed in results:
+            scores, times = per.setdefault((name, rec["kind"], stratum), ([], []))
             scores.append(score)
             times.append(elapsed)
         solver_time += spent
-        overhead += time.perf_counter() - start - spent
+        overhead += over
         if progress:
             progress(k + 1, len(data))
     kinds = list(dict.fromkeys(rec["kind"] for rec in data))
