@@ -158,12 +158,13 @@ def _family_text(fam, digits: int) -> str:
 # ---- camera-map ----------------------------------------------------------------------------------------
 
 def cmd_camera_map(ns) -> int:
+    from p3p_classify.io.runner import scheduler_map
     from p3p_classify.research.camera_maps import camera_map
     try:
         check_output_path(ns.output, "-o")
         check_output_path(ns.png, "--png")
         m = camera_map(_points(ns.points), ns.plane, ns.range[:2], ns.range[2:], ns.n, workers=ns.workers,
-                       progress=progress_bar(_wants_progress(ns)))
+                       progress=progress_bar(_wants_progress(ns)), mapper=scheduler_map(ns.scheduler))
         write_text(ns.output, m.to_csv())
         if ns.png:
             from p3p_classify.research.slices import camera_slice, plot_borders
@@ -199,6 +200,7 @@ def cmd_catalogue(ns) -> int:
 
 def add_commands(sub) -> None:
     from p3p_classify.cli.args import positive_int
+    from p3p_classify.io.runner import add_scheduler_argument
     f = sub.add_parser("family", help="exact classification along a one-parameter family (critical values of t)")
     src = f.add_mutually_exclusive_group(required=True)
     src.add_argument("--params", metavar="P,Q,R,A,B",
@@ -224,6 +226,7 @@ def add_commands(sub) -> None:
     cm.add_argument("--workers", type=positive_int, default=1, help="processes (rows are spread over them)")
     cm.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
+    add_scheduler_argument(cm)          # one task per row, as --workers
     cm.set_defaults(func=cmd_camera_map)
     c = sub.add_parser("catalogue", help="the catalogue of strata: exact instances, components, rational scenes")
     c.add_argument("--json", action="store_true", help="print the catalogue records (JSON lines)")

@@ -271,10 +271,12 @@ def _row(args):
     return out
 
 
-def camera_map(points, plane, u_range, v_range, n: int, workers: int = 1, progress=None) -> CameraMap:
+def camera_map(points, plane, u_range, v_range, n: int, workers: int = 1, progress=None, mapper=None) -> CameraMap:
     """Exact physical counts for the camera on an n x n grid of the plane (see the module docstring).
 
     ``plane``: text for :func:`parse_plane` or (origin, e1, e2); ``u_range``/``v_range``: (lo, hi).
+    ``mapper``: an ordered ``map(fn, rows)`` used instead of ``workers`` (``--scheduler``:
+    :func:`p3p_classify.io.runner.scheduler_map`).
     """
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.maps import grid
@@ -296,9 +298,9 @@ def camera_map(points, plane, u_range, v_range, n: int, workers: int = 1, progre
     circle = circumcircle(*pts)
     out = CameraMap(pts, pl, us, vs)
     tasks = [(pts, pl, us, v, circle) for v in vs]
-    if workers > 1:
+    if workers > 1 or mapper is not None:
         from p3p_classify.io.runner import ordered_map
-        for j, rows in enumerate(ordered_map(_row, tasks, workers=workers)):
+        for j, rows in enumerate(mapper(_row, tasks) if mapper else ordered_map(_row, tasks, workers=workers)):
             out.rows.extend(rows)
             if progress:
                 progress(j + 1, n)
