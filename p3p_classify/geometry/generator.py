@@ -29,9 +29,9 @@ A record is ``{"kind", "world": 4 points, "bearings": 4 rational unit bearings,
 "truth": {"R", "t", "depths", "params", "components", "infinite", "solutions", "true_index"}}``
 with every number an exact rational string ("n/d"); ``solutions`` lists the physical
 solutions in pose order (by |OA|, then |OB|, as ``pose-batch`` sorts them) and
-``true_index`` points at the true one.  ``pose-batch`` reads these lines directly.  :func:`scenes` gives n of them, and with a ``mapper``
-(``generate --scheduler``) solves them elsewhere while the random draws stay in order here: the
-same records.
+``true_index`` points at the true one.  ``pose-batch`` reads these lines directly.
+:func:`scenes` gives n of them, and with a ``mapper`` (``generate --scheduler``) solves them
+elsewhere while the random draws stay in order here: the same records.
 
 Strata without a fully rational real scene are listed in :data:`UNREACHABLE` with the
 reason.
