@@ -61,14 +61,15 @@ def save_figure(fig, path: str) -> None:
         raise InputError(f"cannot write {path!r}: {e.strerror or e}") from None
 
 
-def progress_bar(enabled: bool):
-    """A ``progress(done, total)`` callback drawing the stderr bar of :mod:`p3p_classify.io.runner`."""
+def progress_bar(enabled: bool, unit: str = "lines"):
+    """A ``progress(done, total)`` callback drawing the stderr bar of :mod:`p3p_classify.io.runner`,
+    counting ``unit`` (camera-map: "rows"; family: "values of t", the critical values and samples solved)."""
     if not enabled:
         return None
     from p3p_classify.io.runner import _progress
 
     def show(done, total):
-        _progress(done, total)
+        _progress(done, total, unit=unit)
         if done >= total:
             print(file=sys.stderr)
     return show
@@ -104,13 +105,16 @@ def cmd_family(ns) -> int:
     try:
         check_output_path(ns.png, "--png")
         lo, hi = (ns.range if ns.range else (None, None))
+        progress = progress_bar(_wants_progress(ns), "values of t")
         if ns.params is not None:
-            fam = family(ns.params, lo=lo, hi=hi, progress=progress_bar(_wants_progress(ns)))
+            if ns.points is not None:
+                raise InputError("--points goes with --camera (a camera path over world points A, B, C); "
+                                 "a parameter family (--params) has no world points")
+            fam = family(ns.params, lo=lo, hi=hi, progress=progress)
         else:
             if ns.points is None:
                 raise InputError("--camera needs --points")
-            fam = family(points=_points(ns.points), camera=ns.camera, lo=lo, hi=hi,
-                         progress=progress_bar(_wants_progress(ns)))
+            fam = family(points=_points(ns.points), camera=ns.camera, lo=lo, hi=hi, progress=progress)
         if ns.json:
             write_text("-", json.dumps(fam.to_dict(ns.digits), indent=2) + "\n")
         else:
@@ -128,10 +132,10 @@ def cmd_family(ns) -> int:
 def _fmt_counts(d) -> str:
     if not d.get("defined", True):
         return "undefined (pole of the parametrisation or camera on a world point)"
+    from p3p_classify.research.curves import describe_counts
     if d["curve"]:
-        return "a curve of solutions"
-    return f"{d['n_physical']} physical, {d['n_real']} real, {d['n_complex']} complex" + (
-        f"; components {d['components']}" if d.get("components") is not None else "")
+        return describe_counts(d)
+    return describe_counts(d) + (f"; components {d['components']}" if d.get("components") is not None else "")
 
 
 def _family_text(fam, digits: int) -> str:
@@ -164,7 +168,7 @@ def cmd_camera_map(ns) -> int:
         check_output_path(ns.output, "-o")
         check_output_path(ns.png, "--png")
         m = camera_map(_points(ns.points), ns.plane, ns.range[:2], ns.range[2:], ns.n, workers=ns.workers,
-                       progress=progress_bar(_wants_progress(ns)), mapper=scheduler_map(ns.scheduler))
+                       progress=progress_bar(_wants_progress(ns), "rows"), mapper=scheduler_map(ns.scheduler))
         write_text(ns.output, m.to_csv())
         if ns.png:
             from p3p_classify.research.slices import camera_slice, plot_borders

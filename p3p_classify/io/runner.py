@@ -336,12 +336,12 @@ def _count_lines(path: str) -> int | None:
         return None
 
 
-def _progress(done: int, total: int | None, width: int = 30) -> None:
+def _progress(done: int, total: int | None, width: int = 30, unit: str = "lines") -> None:
     if total is None:
-        print(f"\r{done} lines", end="", file=sys.stderr, flush=True)
+        print(f"\r{done} {unit}", end="", file=sys.stderr, flush=True)
         return
     filled = width * done // max(total, 1)
-    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} lines", end="", file=sys.stderr, flush=True)
+    print(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {unit}", end="", file=sys.stderr, flush=True)
 
 
 class ResumeMismatch(InputError):

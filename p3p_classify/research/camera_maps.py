@@ -7,14 +7,17 @@ rescaled unknowns xi = x d_C/d_A, eta = y d_C/d_B (a positive rescaling, so "phy
 unchanged), d_C^2 p1 and d_C^2 p2 have rational coefficients (see
 :mod:`p3p_classify.research.families`), and so does the quartic Res_eta in xi.  Each cell:
 
-* ``curve``: O is exactly on the circumcircle of A, B, C (decided in rationals): a curve of solutions;
+* ``curve``: a curve of solutions has physical points (O exactly on the circumcircle of A, B, C, for
+  one): the physical count is infinite and left empty;
 * ``certified``: the quartic's real roots are certified simple by interval Newton
   (:func:`~p3p_classify.exact.quartic.certified_real_roots`), and the signs of xi, eta and
   v at each are certified by balls that exclude 0 -- the count holds for the exact position;
   failing that, the exact number-field route (:mod:`p3p_classify.research.numberfield`, here over Q)
   counts the distinct physical solutions exactly and the cell is ``certified`` too unless
 * ``border``: the exact position lies on a border of the map: a multiple solution (the danger
-  cylinder, decided exactly, is one), or the camera on a world point (count left empty).
+  cylinder, decided exactly, is one), a curve of solutions with no physical point (the camera in the
+  plane of A, B, C at its orthocentre, for one: the count is the isolated physical solutions, exact;
+  :mod:`p3p_classify.research.curves`), or the camera on a world point (count left empty).
 
 >>> m = camera_map([(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)], "z=1", (-2, 2), (-2, 2), 5)
 >>> [row[4] for row in m.rows][:3]
@@ -184,8 +187,6 @@ def count_cell(points, O, circle) -> tuple:
     height = la.dot(w, n)
     axis2 = la.norm2(w) - height * height / la.norm2(n)
     on_cylinder = axis2 == rho2
-    if on_cylinder and height == 0:
-        return None, "curve"
     vA, vB, vC = la.sub(A, O), la.sub(B, O), la.sub(C, O)
     dA, dB, dC = la.norm2(vA), la.norm2(vB), la.norm2(vC)
     gAB, gBC, gAC = la.dot(vA, vB), la.dot(vB, vC), la.dot(vA, vC)
@@ -197,8 +198,10 @@ def count_cell(points, O, circle) -> tuple:
         counts = _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC)
     except PrecisionError:
         return None, "border"
-    if counts["curve"]:
+    if counts["curve"]:                     # a curve of solutions with physical points
         return None, "curve"
+    if counts["curves"]:                    # only outside the physical region: the count stays finite
+        return counts["n_physical"], "border"
     multiple = any(m > 1 for m in counts["multiplicities"])
     return counts["n_physical"], "border" if (multiple or on_cylinder) else "certified"
 
@@ -252,12 +255,13 @@ def _ball(poly: fmpq_poly, x: arb) -> arb:
 
 
 def _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC) -> dict:
-    from p3p_classify.research.numberfield import TXY, NumberField, count_solutions
+    from p3p_classify.research.curves import solution_counts
+    from p3p_classify.research.numberfield import TXY, NumberField
     _, x, y = TXY.gens()
     P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
     P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
     V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
-    return count_solutions(NumberField.rational(0), P1, P2, V)
+    return solution_counts(NumberField.rational(0), P1, P2, V, ("xi", "eta"))
 
 
 def _row(args):

@@ -253,7 +253,7 @@ def summary_table(rows=None) -> str:
     out = ["| stratum | real scene | components | physical / real / complex | multiplicities | rational scene |",
            "| --- | --- | --- | --- | --- | --- |"]
     for r in rows:
-        if r.get("curve"):
+        if r.get("curves"):                 # any curve of solutions ("curve": one with physical points)
             counts = "curve" + (" (physical)" if any(c["physical"] for c in r["curves"]) else "")
         else:
             counts = f"{r.get('n_physical')} / {r.get('n_real')} / {r.get('n_complex')}"

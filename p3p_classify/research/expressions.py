@@ -95,6 +95,18 @@ def _rf(v) -> RationalFunction:
     return v if isinstance(v, RationalFunction) else RationalFunction(fmpq_poly([fmpq(v)]))
 
 
+def _exponent(node, where: str) -> int:
+    """An exponent: an integer constant, possibly negative (t^-1 is 1/t), of size at most MAX_DEGREE."""
+    sign = 1
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        sign, node = (-1 if isinstance(node.op, ast.USub) else 1), node.operand
+    if not (isinstance(node, ast.Constant) and type(node.value) is int):
+        raise InputError(f"{where}: an exponent must be an integer constant (t^2, t^-1), got {ast.unparse(node)!r}")
+    if node.value > MAX_DEGREE:
+        raise InputError(f"{where}: exponent {sign * node.value} is too large (at most {MAX_DEGREE} in size)")
+    return sign * node.value
+
+
 def _evaluate(node, where: str):
     if isinstance(node, ast.Expression):
         return _evaluate(node.body, where)
@@ -109,10 +121,7 @@ def _evaluate(node, where: str):
     if isinstance(node, ast.BinOp):
         left = _evaluate(node.left, where)
         if isinstance(node.op, ast.Pow):
-            if not (isinstance(node.right, ast.Constant) and type(node.right.value) is int
-                    and abs(node.right.value) <= MAX_DEGREE):
-                raise InputError(f"{where}: exponents must be integers of size at most {MAX_DEGREE}")
-            out = left ** node.right.value
+            out = left ** _exponent(node.right, where)
         else:
             right = _evaluate(node.right, where)
             ops = {ast.Add: lambda u, v: u + v, ast.Sub: lambda u, v: u - v, ast.Mult: lambda u, v: u * v,

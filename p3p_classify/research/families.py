@@ -75,6 +75,7 @@ class Critical:
     curve: bool = False
     components: list | None = None
     multiplicities: list | None = None
+    curves: list = field(default_factory=list)
 
     def t_digits(self, n: int = 20) -> str:
         return self.t.digits(n)
@@ -84,7 +85,8 @@ class Critical:
         return {"t": self.t.digits(digits), "polynomial": [int(c) for c in self.t.poly.coeffs()],
                 "interval": [str(lo), str(hi)], "reasons": self.reasons, "defined": self.defined,
                 "n_physical": self.n_physical, "n_real": self.n_real, "n_complex": self.n_complex,
-                "curve": self.curve, "components": self.components, "multiplicities": self.multiplicities}
+                "curve": self.curve, "curves": self.curves, "components": self.components,
+                "multiplicities": self.multiplicities}
 
 
 @dataclass
@@ -98,12 +100,13 @@ class Interval:
     n_complex: int | None
     curve: bool = False
     components: list | None = None
+    curves: list = field(default_factory=list)
 
     def to_dict(self, digits: int = 20) -> dict:
         return {"lo": None if self.lo is None else self.lo.digits(digits),
                 "hi": None if self.hi is None else self.hi.digits(digits), "sample": str(self.sample),
                 "n_physical": self.n_physical, "n_real": self.n_real, "n_complex": self.n_complex,
-                "curve": self.curve, "components": self.components}
+                "curve": self.curve, "curves": self.curves, "components": self.components}
 
 
 @dataclass
@@ -171,6 +174,8 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
     notes: list = []
     if (params is None) == (camera is None):
         raise InputError("give either params (p, q, r, a, b in t) or points with a camera path")
+    if params is not None and points is not None:
+        raise InputError("points go with a camera path; a parameter family (params) has no world points")
     lo = None if lo is None else to_rational(lo, "range start")
     hi = None if hi is None else to_rational(hi, "range end")
     if lo is not None and hi is not None and not lo < hi:
@@ -228,7 +233,7 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
         c = counts_at_critical(system, z)
         fam.critical.append(Critical(z, list(reasons), c["defined"], c.get("n_physical"), c.get("n_real"),
                                      c.get("n_complex"), bool(c.get("curve")), c.get("components"),
-                                     c.get("multiplicities")))
+                                     c.get("multiplicities"), c.get("curves") or []))
         done += 1
         if progress:
             progress(done, total)
@@ -237,7 +242,8 @@ def family(params: str | list | None = None, *, points=None, camera: str | list 
         sample = sample_between(left, right)
         counts = counts_at_rational(system, sample)
         fam.intervals.append(Interval(left, right, sample, counts["n_physical"], counts["n_real"],
-                                      counts["n_complex"], counts["curve"], counts.get("components")))
+                                      counts["n_complex"], counts["curve"], counts.get("components"),
+                                      counts.get("curves") or []))
         done += 1
         if progress:
             progress(done, total)

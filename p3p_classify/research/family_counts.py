@@ -9,7 +9,8 @@ from flint import acb, fmpq, fmpq_poly, fmpz_poly
 from p3p_classify.exact.algebraic import AlgebraicNumber, roots_of
 from p3p_classify.exact.precision import BASE_PREC
 from p3p_classify.research.family_systems import FamilySystem, camera_components, components_at
-from p3p_classify.research.numberfield import NumberField, count_solutions
+from p3p_classify.research.curves import engine_counts, solution_counts
+from p3p_classify.research.numberfield import NumberField
 
 __all__ = ["simplest_between", "short_isolating_interval", "rational_number", "sample_between", "counts_at_rational",
            "counts_at_critical"]
@@ -86,22 +87,24 @@ def sample_between(left, right) -> fmpq:
     return _gap_rational(left, right)
 
 
+def _names(system: FamilySystem) -> tuple:
+    """The unknowns' names in a curve's equation: the camera system's are the rescaled xi, eta."""
+    return ("xi", "eta") if system.kind == "camera" else ("x", "y")
+
+
 def counts_at_rational(system: FamilySystem, t: fmpq) -> dict:
-    """Exact counts at a rational t (the engine for parameter families; the number-field route for cameras)."""
+    """Exact counts at a rational t (the engine for parameter families; the number-field route for cameras),
+    with the curve rule of :mod:`p3p_classify.research.curves` (``curve``: a curve with physical points)."""
     if any(d(t) == 0 for d in system.denominators):
         return {"n_physical": None, "n_real": None, "n_complex": None, "curve": False, "defined": False}
     if system.kind == "parameters":
         from p3p_classify.engine.solve import solve_point
         point = tuple(f(t) for f in system.params)
         res = solve_point(point)
-        return {"n_physical": None if res.infinite else len(res.solutions),
-                "n_real": None if res.infinite else res.n_real,
-                "n_complex": None if res.infinite else res.n_complex, "curve": bool(res.infinite),
-                "components": list(res.components),
-                "multiplicities": None if res.infinite else sorted(pt.multiplicity for pt in res.points)}
+        return dict(engine_counts(res), components=list(res.components))
     if any(d(t) == 0 for d in system.distances):
         return {"n_physical": None, "n_real": None, "n_complex": None, "curve": False, "defined": False}
-    counts = dict(count_solutions(NumberField.rational(t), system.P1, system.P2, system.V))
+    counts = solution_counts(NumberField.rational(t), system.P1, system.P2, system.V, _names(system))
     counts["components"] = camera_components(system, t)
     return counts
 
@@ -119,7 +122,7 @@ def counts_at_critical(system: FamilySystem, z: AlgebraicNumber) -> dict:
     if any(d % m == 0 for d in system.denominators) or (
             system.kind == "camera" and any(d % m == 0 for d in system.distances)):
         return {"defined": False}
-    counts = dict(count_solutions(NumberField(m, z), system.P1, system.P2, system.V))
+    counts = solution_counts(NumberField(m, z), system.P1, system.P2, system.V, _names(system))
     if system.kind == "parameters":
         counts["components"] = components_at(system.params, m)
     counts["defined"] = True

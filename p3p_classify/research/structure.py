@@ -23,26 +23,38 @@ __all__ = ["point_structure", "camera_structure"]
 
 
 def point_structure(params) -> dict:
-    """Every solution at a rational parameter point with its multiplicity (the engine, exactly)."""
+    """Every solution at a rational parameter point with its multiplicity (the engine, exactly).
+
+    The counts follow the curve rule of :mod:`p3p_classify.research.curves`: ``curve`` is True only
+    when a curve of solutions has a physical point (``n_physical`` None); ``curves`` lists every
+    curve; ``n_real``/``n_complex`` are None when there is a curve (its real points are infinitely
+    many); ``solutions`` are the isolated physical ones, ``multiplicities`` those of every isolated one.
+    """
     from p3p_classify.engine.solve import solve_point
+    from p3p_classify.research.curves import engine_counts
     res = solve_point(to_rationals(params, PARAMETERS))
-    physical = res.solutions
-    return {"components": list(res.components), "curve": bool(res.infinite), "curves": [c.to_dict() for c in res.curves],
-            "n_complex": res.n_complex, "n_real": res.n_real, "n_physical": len(physical),
+    counts = engine_counts(res)
+    return {"components": list(res.components), "curve": counts["curve"], "curves": counts["curves"],
+            "n_complex": counts["n_complex"], "n_real": counts["n_real"], "n_physical": counts["n_physical"],
             "solutions": [{"x": pt.digits(20)[0], "y": pt.digits(20)[1], "multiplicity": pt.multiplicity}
-                          for pt in physical],
-            "multiplicities": sorted(pt.multiplicity for pt in res.points)}
+                          for pt in res.solutions],
+            "multiplicities": counts["multiplicities"]}
 
 
 def camera_structure(points, camera) -> dict:
     """Where the camera O is relative to the danger cylinder and circumcircle of A, B, C, and the
-    multiplicities of the solutions (all exact)."""
+    multiplicities of the solutions (all exact).
+
+    Counts as in :func:`point_structure` (the curve rule of :mod:`p3p_classify.research.curves`), in the
+    rescaled unknowns xi, eta; ``true_multiplicity`` is that of the true pose (xi, eta) = (1, 1), None
+    when it lies on a curve of solutions."""
     from flint import fmpq_poly
 
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.expressions import RationalFunction
     from p3p_classify.research.family_systems import camera_system
-    from p3p_classify.research.numberfield import NumberField, count_solutions, multiplicity_at
+    from p3p_classify.research.curves import common_line, solution_counts
+    from p3p_classify.research.numberfield import NumberField, multiplicity_at
     from p3p_classify.research.camera_maps import world_triangle
     A, B, C = world_triangle(points)
     try:
@@ -60,11 +72,15 @@ def camera_structure(points, camera) -> dict:
     on_circle = on_cylinder and in_plane
     system = camera_system([A, B, C], [RationalFunction(fmpq_poly([c])) for c in O])
     K = NumberField.rational(0)
-    counts = count_solutions(K, system.P1, system.P2, system.V)
+    counts = solution_counts(K, system.P1, system.P2, system.V, ("xi", "eta"))
     out = {"on_danger_cylinder": on_cylinder, "on_circumcircle": on_circle, "coplanar_rays": in_plane,
-           "curve": counts["curve"], "n_complex": counts["n_complex"], "n_real": counts["n_real"],
-           "n_physical": counts["n_physical"], "multiplicities": counts["multiplicities"],
+           "curve": counts["curve"], "curves": counts["curves"], "n_complex": counts["n_complex"],
+           "n_real": counts["n_real"], "n_physical": counts["n_physical"], "multiplicities": counts["multiplicities"],
            "physical_multiplicities": counts["physical_multiplicities"]}
-    out["true_multiplicity"] = None if counts["curve"] else multiplicity_at(K, system.P1, system.P2, 1, 1)
+    if counts["curves"]:                    # the true pose is on the line, or it is the isolated (simple) point
+        al, be, ga = common_line(K, system.P1, system.P2)[0]
+        out["true_multiplicity"] = None if K.reduce(al + be + ga) == 0 else 1
+    else:
+        out["true_multiplicity"] = multiplicity_at(K, system.P1, system.P2, 1, 1)
     out["on_special_generatrix"] = bool(on_cylinder and not on_circle and (out["true_multiplicity"] or 0) >= 3)
     return out

@@ -61,7 +61,10 @@ def test_critical_values_solved_exactly(text):
         if c.t.rational is not None and c.defined:
             res = solve_point(tuple(f(c.t.rational) for f in params))
             if res.infinite:
-                assert c.curve
+                # "curve" only for a curve with physical points; else the isolated physical count stays
+                assert c.curve == any(k.physical for k in res.curves)
+                assert c.n_physical == (None if c.curve else len(res.solutions))
+                assert c.curves and c.n_real is None and c.n_complex is None
             else:
                 assert (len(res.solutions), res.n_real, res.n_complex) == (c.n_physical, c.n_real, c.n_complex)
     # the intervals cover the range in increasing order, one critical value between neighbours
