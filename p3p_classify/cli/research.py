@@ -1,4 +1,5 @@
-"""Command line for the research tools: ``family``, ``camera-map``, ``catalogue`` (and the output checks ``map`` shares).
+"""Command line for the research tools: ``family``, ``camera-map``, ``structure``, ``catalogue`` (and the output
+checks ``map`` shares).
 
 Output paths are checked before any computation, and a failed write (a full disk, a
 closed pipe) prints an ``error:`` line instead of a traceback.
@@ -187,6 +188,90 @@ def cmd_camera_map(ns) -> int:
     return 0
 
 
+# ---- structure -----------------------------------------------------------------------------------------
+
+def cmd_structure(ns) -> int:
+    from p3p_classify.research.structure import camera_structure, point_structure
+    try:
+        if ns.params is not None:
+            if ns.points is not None:
+                raise InputError("--points goes with --camera (a scene); a parameter point (--params) has "
+                                 "no world points")
+            values = [v.strip() for v in ns.params.split(",")]
+            s = point_structure(values)
+            text = _point_structure_text(values, s)
+        else:
+            if ns.points is None:
+                raise InputError("--camera needs --points")
+            points = _points(ns.points)
+            camera = [v.strip() for v in ns.camera.split(",")]
+            if len(camera) != 3:
+                raise InputError(f"--camera expects three coordinates 'X,Y,Z', got {ns.camera!r}")
+            s = camera_structure(points, camera)
+            text = _camera_structure_text(ns.points, ns.camera, s)
+        write_text("-", json.dumps(s, indent=2) + "\n" if ns.json else text)
+    except P3PError as e:
+        return _fail(e)
+    return 0
+
+
+_SIMPLE = {1: "simple", 2: "double", 3: "triple", 4: "quadruple"}
+
+
+def _multiplicity_words(m) -> str:
+    return f"multiplicity {m} ({_SIMPLE.get(m, f'{m}-fold')})"
+
+
+def _curve_lines(s) -> list:
+    return [f"curve           {c['equation']} = 0, a curve of solutions: "
+            + ("it has physical points (infinitely many physical solutions)" if c["physical"]
+               else "no physical point (outside the physical region)") for c in s["curves"]]
+
+
+def _point_structure_text(values, s) -> str:
+    from p3p_classify.research.curves import describe_counts
+    from p3p_classify.table.decomposition import PARAMETERS
+    lines = ["parameters      " + "  ".join(f"{k} = {v}" for k, v in zip(PARAMETERS, values)),
+             f"components      {', '.join(f'C{c}' for c in s['components'])}",
+             f"solutions       {describe_counts(s)}"]
+    for i, sol in enumerate(s["solutions"], 1):
+        m = sol["multiplicity"]
+        note = {2: ": the scene with this pose has its camera on the danger cylinder",
+                3: ": a triple solution (the camera of this pose on a special generatrix of the danger cylinder)"}
+        lines.append(f"  [{i}] physical  x = {sol['x']}  y = {sol['y']}  {_multiplicity_words(m)}"
+                     + note.get(m, "" if m == 1 else ": the camera of this pose on the danger cylinder"))
+    if s["multiplicities"]:
+        lines.append("isolated        multiplicities of every distinct isolated complex solution: "
+                     + ", ".join(str(m) for m in s["multiplicities"]))
+    lines += _curve_lines(s)
+    return "\n".join(lines) + "\n"
+
+
+def _camera_structure_text(points, camera, s) -> str:
+    from p3p_classify.research.curves import describe_counts
+    def yes(flag):
+        return "yes" if flag else "no"
+    true = s["true_multiplicity"]
+    lines = [f"scene           A, B, C = {points}; camera O = {camera}",
+             f"danger cylinder {yes(s['on_danger_cylinder'])}  (the cylinder through the circumcircle of A, B, C, "
+             "perpendicular to their plane; decided in rationals)",
+             f"generatrix      {yes(s['on_special_generatrix'])}  (a line of that cylinder where the true solution "
+             "is triple)",
+             f"circumcircle    {yes(s['on_circumcircle'])}  (the circle through A, B, C: a curve of solutions there)",
+             f"rays            {'coplanar (the camera in the plane of A, B, C)' if s['coplanar_rays'] else 'not coplanar'}",
+             f"solutions       {describe_counts(s)}  (in the rescaled unknowns xi, eta)",
+             "true pose       (xi, eta) = (1, 1): " + ("on the curve of solutions" if true is None
+                                                       else _multiplicity_words(true))]
+    if s["multiplicities"]:
+        lines.append("isolated        multiplicities of every distinct isolated complex solution: "
+                     + ", ".join(str(m) for m in s["multiplicities"]))
+    if s["physical_multiplicities"]:
+        lines.append("physical        multiplicities of the isolated physical solutions: "
+                     + ", ".join(str(m) for m in s["physical_multiplicities"]))
+    lines += _curve_lines(s)
+    return "\n".join(lines) + "\n"
+
+
 # ---- catalogue ----------------------------------------------------------------------------------------
 
 def cmd_catalogue(ns) -> int:
@@ -232,6 +317,14 @@ def add_commands(sub) -> None:
                     help="progress bar on stderr (auto: when stderr is a terminal)")
     add_scheduler_argument(cm)          # one task per row, as --workers
     cm.set_defaults(func=cmd_camera_map)
+    st = sub.add_parser("structure", help="multiplicity of each solution, and where the camera is "
+                        "(danger cylinder, triple-solution generatrix, circumcircle), exactly")
+    what = st.add_mutually_exclusive_group(required=True)
+    what.add_argument("--params", metavar="P,Q,R,A,B", help="a parameter point: five comma-separated rationals")
+    what.add_argument("--camera", metavar="X,Y,Z", help="the camera centre O of a scene (with --points)")
+    st.add_argument("--points", metavar="AX,AY,AZ;BX,BY,BZ;CX,CY,CZ", help="world points A, B, C (with --camera)")
+    st.add_argument("--json", action="store_true", help="print the result as JSON")
+    st.set_defaults(func=cmd_structure)
     c = sub.add_parser("catalogue", help="the catalogue of strata: exact instances, components, rational scenes")
     c.add_argument("--json", action="store_true", help="print the catalogue records (JSON lines)")
     c.set_defaults(func=cmd_catalogue)

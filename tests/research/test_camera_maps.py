@@ -121,3 +121,40 @@ def test_camera_map_png_from_the_cli(tmp_path):
                 "--range", "-2", "2", "-2", "2", "--n", "4", "--png", str(png), "-o", str(tmp_path / "m.csv"))
     assert r.returncode == 0, r.stderr
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+# ---- a curve of solutions outside the physical region (issue 11, review item 1) -------------------------
+
+def test_orthocentre_cell_keeps_its_exact_count():
+    # (-1/5, 0, 0) is the orthocentre of TRIANGLE, in its plane and off the circumcircle: p1 and p2 share
+    # 6 xi + 5 eta + 5 (no point with xi, eta > 0); the only physical solution is the true pose
+    res = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=0", "--range",
+                  "-1/5", "1/5", "0", "1", "--n", "2", "-o", "-")
+    assert res.returncode == 0, res.stderr
+    rows = res.stdout.splitlines()
+    assert "-1/5,0,-1/5,0,0,1,border" in rows
+    assert not any(r.endswith(",curve") for r in rows[1:])
+
+
+def test_curve_status_only_where_a_curve_meets_the_physical_region():
+    from p3p_classify.geometry.scenes import circumcircle
+    from p3p_classify.research.camera_maps import count_cell, world_triangle
+    from p3p_classify.research.structure import camera_structure
+    pts = world_triangle(TRIANGLE)
+    circle = circumcircle(*pts)
+    for O in [(fmpq(-1, 5), fmpq(0), fmpq(0)), (fmpq(0), fmpq(1), fmpq(0)), (fmpq(3, 5), fmpq(4, 5), fmpq(0)),
+              (fmpq(1, 3), fmpq(1, 7), fmpq(0))]:
+        n, status = count_cell(pts, O, circle)
+        s = camera_structure(pts, O)
+        assert (status == "curve") == s["curve"] == any(c["physical"] for c in s["curves"])
+        if status != "curve":
+            assert n == s["n_physical"] is not None
+    assert count_cell(pts, (fmpq(-1, 5), fmpq(0), fmpq(0)), circle) == (1, "border")
+    assert count_cell(pts, (fmpq(0), fmpq(1), fmpq(0)), circle) == (None, "curve")     # on the circumcircle
+
+
+def test_progress_counts_rows():
+    res = run_cli("camera-map", "--points", "1,0,0;-3/5,4/5,0;-3/5,-4/5,0", "--plane", "z=1", "--range",
+                  "-1", "1", "-1", "1", "--n", "3", "-o", "-", "--progress", "always")
+    assert res.returncode == 0, res.stderr
+    assert "3/3 rows" in res.stderr and "lines" not in res.stderr

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import random
+import re
 
 import pytest
 from flint import fmpq
@@ -283,3 +284,56 @@ def test_equilateral_axis_is_t_in_minus_1_to_2():
         here = camera_structure([A, B, C], (s, s, s))
         assert fam.count_at(t)["n_physical"] == here["n_physical"], s
     assert {fam.count_at(t)["n_physical"] for t in ts} == {1, 4}     # both sides of the tetrahedron are seen
+
+
+# ---- issue 11's review: curves outside the physical region, t^-1, --points with --params, progress ------
+
+def test_parameter_family_curve_outside_the_physical_region_keeps_its_count():
+    # at t = -1, (p, q, r, a, b) = (-1, -1, -1, 1, 1): a curve x + y + 1 = 0 with no physical point, and
+    # one isolated physical solution (1, 1) -- what `solve -1 -1 -1 1 1` says
+    fam = family("t,t,t,1,1", lo=-2, hi=0)
+    c = next(c for c in fam.critical if c.t.rational == -1)
+    assert (c.curve, c.n_physical, c.n_real, c.n_complex) == (False, 1, None, None)
+    assert c.curves == [{"equation": "x + y + 1", "physical": False}]
+    res = solve_point(tuple(fmpq(v) for v in (-1, -1, -1, 1, 1)))
+    assert c.n_physical == len(res.solutions) and not any(k.physical for k in res.curves)
+    out = run_cli("family", "--params", "t,t,t,1,1", "--range", "-2", "0")
+    assert "t = -1  1 physical; curve of solutions x + y + 1 = 0 outside the physical region" in out.stdout
+    d = json.loads(run_cli("family", "--params", "t,t,t,1,1", "--range", "-2", "0", "--json").stdout)
+    crit = next(c for c in d["critical"] if c["t"] == "-1")
+    assert crit["n_physical"] == 1 and crit["curve"] is False and crit["curves"][0]["physical"] is False
+
+
+def test_camera_family_through_the_orthocentre():
+    fam = family(points=[(1, 0, 0), ("-3/5", "4/5", 0), ("-3/5", "-4/5", 0)], camera="t,0,0", lo=-1, hi=1)
+    c = next(c for c in fam.critical if c.t.rational == fmpq(-1, 5))
+    assert (c.curve, c.n_physical) == (False, 1) and c.curves[0]["physical"] is False
+
+
+def test_negative_exponents_are_read():
+    a, b = family("t,t,t,1,t^-1", lo="1/2", hi=2), family("t,t,t,1,1/t", lo="1/2", hi=2)
+    assert a.to_dict() == b.to_dict()
+    out = run_cli("family", "--params", "t,t,t,1,t^-1", "--range", "1/2", "2")
+    assert out.returncode == 0, out.stderr
+
+
+@pytest.mark.parametrize("text, words", [("t^(1/2)", "an exponent must be an integer constant"),
+                                         ("t^t", "an exponent must be an integer constant"),
+                                         ("t^41", "exponent 41 is too large"),
+                                         ("t^-41", "exponent -41 is too large")])
+def test_refused_exponents_say_why(text, words):
+    with pytest.raises(InputError, match=re.escape(words)):
+        family(f"t,t,t,1,{text}")
+
+
+def test_points_with_params_is_a_usage_error():
+    out = run_cli("family", "--params", "t,t,t,1,1", "--points", "1,0,0;0,1,0;0,0,1")
+    assert out.returncode == 2 and out.stderr.startswith("error: --points goes with --camera"), out.stderr
+    with pytest.raises(InputError, match="points go with a camera path"):
+        family("t,t,t,1,1", points=[(1, 0, 0), (0, 1, 0), (0, 0, 1)])
+
+
+def test_progress_counts_values_of_t():
+    out = run_cli("family", "--params", "t,t,t,1,1", "--range", "1", "2", "--progress", "always")
+    assert out.returncode == 0, out.stderr
+    assert re.search(r"\] (\d+)/\1 values of t", out.stderr) and "lines" not in out.stderr
