@@ -65,7 +65,11 @@ __all__ = ["RationalFunction", "parse_family", "family", "Family", "Critical", "
 
 @dataclass
 class Critical:
-    """A critical value: an exact real algebraic number with the counts there."""
+    """A critical value: an exact real algebraic number with the counts there.
+
+    ``curve``: a curve of solutions with physical points (then ``n_physical`` is None); ``curves``: every
+    curve of solutions (``{"equation", "physical"}``), with ``n_real``/``n_complex`` None when there is one
+    (:mod:`p3p_classify.research.curves`)."""
     t: AlgebraicNumber
     reasons: list
     defined: bool = True
@@ -91,7 +95,8 @@ class Critical:
 
 @dataclass
 class Interval:
-    """An open interval between consecutive critical values (None: unbounded) with its constant counts."""
+    """An open interval between consecutive critical values (None: unbounded) with its constant counts
+    (``curve``/``curves`` as for :class:`Critical`)."""
     lo: AlgebraicNumber | None
     hi: AlgebraicNumber | None
     sample: fmpq
