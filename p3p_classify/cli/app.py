@@ -20,6 +20,7 @@ from p3p_classify.cli import maps as cli_maps
 from p3p_classify.cli.args import positive_int, protect_values, restore_values
 from p3p_classify.errors import InputError, describe, exit_code
 from p3p_classify.exact.rationals import to_rational
+from p3p_classify.io import lane
 from p3p_classify.io.jsonl import exact_value, record
 from p3p_classify.io.runner import add_stream_arguments, run
 from p3p_classify.io.report import result_to_dict
@@ -43,19 +44,29 @@ def result_keys() -> tuple:
     return tuple(result_to_dict(solve_point(tuple(to_rational(v) for v in WARM_POINT))))
 
 
-def _solve_params(obj, digits: int, exact: bool) -> dict:
-    from p3p_classify.engine.solve import solve_point
+def _params(obj) -> tuple:
     missing = [k for k in KEYS if k not in obj]
     if missing:
         raise InputError(f"missing key(s): {', '.join(missing)}")
-    params = tuple(exact_value(obj[k], k) for k in KEYS)
-    return result_to_dict(solve_point(params), digits, exact)
+    return tuple(exact_value(obj[k], k) for k in KEYS)
 
 
-def solve_line(line: str, digits: int = 30, exact: bool = False) -> dict:
+def _solve_params(obj, digits: int, exact: bool, solved=None) -> dict:
+    from p3p_classify.engine.solve import solve_point
+    params = _params(obj)
+    # solved: (params, result or exception) the fast lane already has, used only for these very parameters
+    res = solved[1] if solved is not None and solved[0] == params else solve_point(params)
+    if isinstance(res, Exception):
+        raise res
+    return result_to_dict(res, digits, exact)
+
+
+def solve_line(line: str, digits: int = 30, exact: bool = False, solved=None) -> dict:
     """One ``batch`` line: {p, q, r, a, b, ...} in, the result (or a specific error) out.
 
     A failed line carries every result key (null) and the error, so every line has the same keys.
+    This is the general path (:func:`p3p_classify.io.jsonl.record`); ``batch`` runs
+    :func:`batch_line`, which gives the same object faster on the common line shape.
 
     >>> solve_line('{"p": 0, "q": "1/2", "r": 0, "a": "1/3", "b": "2/3", "id": 7}')["solutions"][0]["x"]
     '4'
@@ -64,7 +75,43 @@ def solve_line(line: str, digits: int = 30, exact: bool = False) -> dict:
     (8, None, 'missing key(s): q, r, a, b')
     """
     keys = result_keys()
-    return record(line, KEYS, lambda obj: _solve_params(obj, digits, exact), keys, dict.fromkeys(keys))
+    return record(line, KEYS, lambda obj: _solve_params(obj, digits, exact, solved), keys, dict.fromkeys(keys))
+
+
+_SOLVER: list = []          # (solve_point, FAST_ROUTE), imported on the first batch line
+
+
+def batch_line(line: str, digits: int = 30, exact: bool = False):
+    """:func:`solve_line`'s answer for one ``batch`` line, by the fast lane (:mod:`p3p_classify.io.lane`)
+    when the line has the common shape and the certified fast path answers it -- then as its JSON
+    text already (:class:`~p3p_classify.io.lane.Text`); any other line, or any exception on the way,
+    takes :func:`solve_line`, the reference (without solving the same parameters twice)."""
+    obj = lane.parse(line, KEYS)
+    if obj is None:
+        return solve_line(line, digits, exact)
+    if not _SOLVER:
+        from p3p_classify.engine.solve import FAST_ROUTE, solve_point
+        _SOLVER[:] = [solve_point, FAST_ROUTE]
+    solve_point, fast_route = _SOLVER
+    try:
+        params = lane.exact_values(obj, KEYS)
+    except Exception:                  # solve_line gives the line its error
+        return solve_line(line, digits, exact)
+    try:
+        res = solve_point(params)
+    except Exception as e:             # likewise, from the same exception
+        return solve_line(line, digits, exact, (params, e))
+    if res.route == fast_route:
+        try:
+            body = None if exact else lane.result_text(res, digits)
+            if body is not None:
+                return lane.Text(lane.echo_text(obj, KEYS) + body)
+            row = lane.answer(obj, result_to_dict(res, digits, exact), KEYS, result_keys())
+        except Exception:
+            row = None
+        if row is not None:
+            return row
+    return solve_line(line, digits, exact, (params, res))
 
 
 # ---- solve: the text report ---------------------------------------------------------------------------
@@ -170,7 +217,7 @@ def _warm():
 
 
 def _cmd_batch(ns) -> int:
-    return run(ns, solve_line, (ns.digits, ns.exact), "batch", warm=_warm)
+    return run(ns, batch_line, (ns.digits, ns.exact), "batch", warm=_warm)
 
 
 def _cmd_derive(ns) -> int:

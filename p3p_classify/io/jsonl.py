@@ -29,7 +29,7 @@ from decimal import Decimal
 from p3p_classify.errors import InputError, describe
 from p3p_classify.exact.rationals import json_number_to_rational, to_rational
 
-__all__ = ["exact_value", "record", "decode_line", "dumps", "RawJSON", "MAX_NESTING"]
+__all__ = ["exact_value", "record", "merge", "echo", "decode_line", "dumps", "RawJSON", "MAX_NESTING"]
 
 #: Deepest nesting of arrays and objects a line may have (the line itself, an object, is level 1).
 MAX_NESTING = 100
@@ -69,13 +69,13 @@ def _parse(line: str):
                       object_pairs_hook=_pairs)
 
 
-def _echo(value):
+def echo(value):
     """An input value for the output, unchanged: numbers become int/float when that keeps their
     value exactly (and their text, up to formatting), else :class:`RawJSON`."""
     if isinstance(value, dict):
-        return {k: _echo(v) for k, v in value.items()}
+        return {k: echo(v) for k, v in value.items()}
     if isinstance(value, list):
-        return [_echo(v) for v in value]
+        return [echo(v) for v in value]
     if isinstance(value, (_Number, _NonFinite)):
         text = str(value)
         if isinstance(value, _Number):
@@ -90,10 +90,14 @@ def _echo(value):
     return value
 
 
+#: ``json.dumps(obj, allow_nan=False)`` without building an encoder per call (the same bytes)
+_ENCODE = json.JSONEncoder(allow_nan=False).encode
+
+
 def dumps(obj) -> str:
     """``json.dumps`` (never NaN or Infinity), except that :class:`RawJSON` values are written as their text."""
     if not getattr(obj, "raw", False):
-        return json.dumps(obj, allow_nan=False)
+        return _ENCODE(obj)
     return _dump(obj)
 
 
@@ -104,7 +108,7 @@ def _dump(v) -> str:
         return "{" + ", ".join(json.dumps(str(k)) + ": " + _dump(x) for k, x in v.items()) + "}"
     if isinstance(v, list):
         return "[" + ", ".join(_dump(x) for x in v) + "]"
-    return json.dumps(v, allow_nan=False)
+    return _ENCODE(v)
 
 
 class _Record(dict):
@@ -182,7 +186,7 @@ def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
     if 1 + max((d for d, _ in scans.values()), default=0) > MAX_NESTING:
         return fail(f"nested too deeply: the limit is {MAX_NESTING} levels of arrays and objects")
     not_json = [k for k, (_, nonfinite) in scans.items() if nonfinite and k not in input_keys]
-    echoed = {k: _echo(v) for k, v in obj.items() if k not in input_keys and k not in not_json}
+    echoed = {k: echo(v) for k, v in obj.items() if k not in input_keys and k not in not_json}
     if not_json:
         out = fail(describe(InputError(f"{', '.join(not_json)}: NaN and Infinity are not JSON "
                                        "(write them as strings); the line is not solved")))
@@ -192,6 +196,13 @@ def record(line: str, input_keys, compute, reserved=(), on_error=None) -> dict:
             out["error"] = None
         except Exception as e:       # input errors, and internal failures, which must not stop the batch
             out = fail(describe(e))
+    return merge(echoed, out, reserved)
+
+
+def merge(echoed: dict, out: dict, reserved=()) -> dict:
+    """The output object of a line: the echoed input keys (:func:`echo`), then ``out`` (which has
+    ``error``); output keys and ``reserved`` keys win over echoed keys, the clash is reported in
+    ``error``.  :func:`record` and the fast lane (:mod:`p3p_classify.io.lane`) both end here."""
     clash = sorted(set(echoed) & (set(out) | set(reserved)))
     merged = {**echoed, **out}
     if clash:

@@ -46,6 +46,7 @@ from concurrent.futures import Future
 
 from p3p_classify.errors import InputError, InternalError, describe
 from p3p_classify.io.jsonl import BOM, INTERNAL, decode_line, dumps
+from p3p_classify.io.lane import Text
 
 __all__ = ["run", "ordered_map", "scheduler_map", "backend", "add_scheduler_argument", "add_stream_arguments", "CHUNK"]
 
@@ -268,11 +269,15 @@ def scheduler_map(scheduler: str | None):
 def _run_chunk(job):
     """Worker: ``(fn, extra, start, lines)`` -> (the chunk's output lines as one text, ``\n`` after
     each; the error messages of its failed lines).  One string and a short list travel back, not
-    an object per line."""
+    an object per line.  ``fn`` gives an output object, or the line's text already written
+    (:class:`p3p_classify.io.lane.Text`, a line without error)."""
     fn, extra, _start, lines = job
     texts, errors = [], []
     for ln in lines:
         d = fn(ln, *extra)
+        if type(d) is Text:              # the fast lane's line, written already (no error)
+            texts.append(d)
+            continue
         try:
             text = dumps(d)
         except (TypeError, ValueError, RecursionError) as e:       # a bug: still one line for this input line

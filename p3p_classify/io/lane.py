@@ -1,0 +1,165 @@
+"""The fast lane of a JSON-lines runner: the common line shape read by a shortcut, all else by :func:`record`.
+
+Nearly every line of a batch is one JSON object holding the input keys (``p, q, r, a, b``) and
+perhaps an ``id``, each once, with plain values.  :func:`parse` reads such a line with the C JSON
+scanner alone (no per-pair hook, no nesting scan) and returns the object exactly as
+:func:`p3p_classify.io.jsonl.record` would have parsed it -- or None at the least doubt, and the
+caller takes :func:`~p3p_classify.io.jsonl.record` (the general path, whose output is the
+reference).  The lane decides nothing about the numbers: they stay the JSON tokens ``record``
+sees (number text, or strings), read by the same :func:`~p3p_classify.io.jsonl.exact_value`;
+the output object is built by the same :func:`~p3p_classify.io.jsonl.merge` and
+:func:`~p3p_classify.io.jsonl.echo`.  What the lane shortcuts is only what cannot happen on its
+shape: duplicate keys, nesting, NaN/Infinity, undecodable bytes, missing keys, key clashes.
+
+A line takes the lane when all of these hold (else None):
+
+* it is decoded text (not a line that failed UTF-8) without a backslash (so no escapes: every
+  ``"`` of the line opens or closes a string);
+* the C scanner reads it as a JSON object (a BOM, a blank line, bad JSON: an exception, so None);
+* its keys are the input keys, each present, plus at most the ``optional`` ones;
+* input keys hold a JSON number or a string; optional keys a number, a string, true, false or null
+  (NaN/Infinity, arrays, objects: None);
+* the line holds exactly two ``"`` per key and per string value: no key occurs twice (a repeated
+  key that the scanner folded into one would add its quotes).
+
+>>> parse('{"p": 1, "q": "1/2", "r": 0, "a": 2, "b": 3, "id": 7}', ("p", "q", "r", "a", "b"))["q"]
+'1/2'
+>>> parse('{"p": 1, "p": 2, "q": 0, "r": 0, "a": 2, "b": 3}', ("p", "q", "r", "a", "b")) is None
+True
+"""
+from __future__ import annotations
+
+import json
+import re
+
+from flint import fmpq
+
+from p3p_classify.io.jsonl import _ENCODE, _NonFinite, _Number, _dump, echo, exact_value, merge
+
+__all__ = ["parse", "exact_values", "answer", "result_text", "echo_text", "Text"]
+
+#: the scanner of :func:`p3p_classify.io.jsonl.record` (the same number and constant hooks), minus
+#: its per-pair duplicate check, which :func:`parse` replaces by counting quotes
+_DECODE = json.JSONDecoder(parse_float=_Number, parse_int=_Number, parse_constant=_NonFinite).decode
+
+_NUMBER_OR_TEXT = (str, _Number)
+_PLAIN = (str, _Number, bool, type(None))
+
+
+def parse(line, input_keys: tuple, optional: tuple = ("id",)) -> dict | None:
+    """The object of a line of the common shape (see the module docstring), or None (take ``record``)."""
+    if type(line) is not str or "\\" in line:
+        return None
+    try:
+        obj = _DECODE(line)
+    except Exception:               # not JSON (also a BOM, a blank line, deep nesting): record says why
+        return None
+    if type(obj) is not dict:
+        return None
+    strings, present = len(obj), 0
+    for k, v in obj.items():
+        t = type(v)
+        if k in input_keys:
+            if t not in _NUMBER_OR_TEXT:
+                return None
+            present += 1
+        elif k in optional:
+            if t not in _PLAIN:
+                return None
+        else:
+            return None
+        if t is str:
+            strings += 1
+    if present != len(input_keys) or line.count('"') != 2 * strings:
+        return None
+    return obj
+
+
+#: the simplest spellings of a rational: an integer, or a fraction with positive denominator, no
+#: leading zeros, signs or spaces, at most 100 digits each (far inside the input size limit)
+_SIMPLE = re.compile(r"-?[1-9][0-9]{0,99}/[1-9][0-9]{0,99}|-?(?:0|[1-9][0-9]{0,99})", re.ASCII)
+
+
+def exact_values(obj: dict, keys: tuple) -> tuple:
+    """``tuple(exact_value(obj[k], k) for k in keys)`` for an object from :func:`parse`: the simplest
+    spellings read directly (the same fmpq), every other one by :func:`~p3p_classify.io.jsonl.exact_value`."""
+    out = []
+    for k in keys:
+        v = obj[k]
+        if _SIMPLE.fullmatch(v):
+            num, _, den = v.partition("/")
+            out.append(fmpq(int(num), int(den)) if den else fmpq(int(num)))
+        else:
+            out.append(exact_value(v, k))
+    return tuple(out)
+
+
+def answer(obj: dict, out: dict, input_keys: tuple, reserved=()) -> dict | None:
+    """The output object of a lane line whose computation gave ``out`` (the result keys; no error):
+    what :func:`~p3p_classify.io.jsonl.record` returns for it.  None when an echoed key clashes with
+    an output key (record reports the clash)."""
+    echoed = {k: echo(v) for k, v in obj.items() if k not in input_keys}
+    for k in echoed:
+        if k in out or k in reserved or k == "error":
+            return None
+    out["error"] = None
+    return merge(echoed, out, reserved)
+
+
+# ---- the output line of a fast-path result, from a template --------------------------------------
+
+_STR = json.encoder.c_encode_basestring_ascii or json.encoder.py_encode_basestring_ascii
+
+
+def _encoder():
+    """``json.dumps`` of engine values (no NaN, nothing circular) without the per-call set-up of
+    ``json.dumps``: the C encoder built once (the same bytes; ``_ENCODE`` where there is no C encoder)."""
+    make = json.encoder.c_make_encoder
+    if make is None or json.encoder.c_encode_basestring_ascii is None:
+        return _ENCODE
+    encode = make(None, json.JSONEncoder().default, json.encoder.c_encode_basestring_ascii, None,
+                  ": ", ", ", False, False, False)
+    return lambda value: "".join(encode(value, 0))
+
+
+_ENC = _encoder()
+#: the text of the head of a result (components ... curves), per (components, sets, counts)
+_HEADS: dict = {}
+
+
+def result_text(res, digits: int) -> str | None:
+    """``dumps(merge({}, {**result_to_dict(res, digits), "error": None}))`` without its braces' opening
+    ``{`` -- for a result of the certified fast path (no curve); None when ``res`` has another shape."""
+    if res.infinite or res.curves:
+        return None
+    n_complex, n_real = res.n_complex, res.n_real
+    key = (tuple(res.components), tuple(res.triangular_sets), n_complex, n_real)
+    head = _HEADS.get(key)
+    if head is None:
+        if type(n_complex) is not int or type(n_real) is not int:
+            return None
+        head = (f'"components": {_ENC(key[0])}, "triangular_sets": {_ENC(key[1])}, '
+                f'"n_complex": {n_complex}, "n_real": {n_real}, "infinite": false, "curves": [], ')
+        if len(_HEADS) < 4096:
+            _HEADS[key] = head
+    sols = []
+    for pt in res.solutions:
+        xs, ys = pt.digits(digits)
+        m = pt.multiplicity
+        if type(m) is not int or type(xs) is not str or type(ys) is not str:
+            return None
+        sols.append(f'{{"x": {_STR(xs)}, "y": {_STR(ys)}, "multiplicity": {m}}}')
+    return (f'{head}"solutions": [{", ".join(sols)}], "vanishing": {_ENC(res.vanishing)}, '
+            f'"realizable": {_ENC(res.realizable)}, "table1": {_ENC(res.table1)}, '
+            f'"warnings": {_ENC(res.warnings)}, "error": null}}')
+
+
+def echo_text(obj: dict, input_keys: tuple) -> str:
+    """The echoed keys of a lane line as JSON text with the opening brace, as :func:`merge` and
+    :func:`~p3p_classify.io.jsonl.dumps` write them."""
+    parts = [f'{_STR(k)}: {_dump(echo(v))}, ' for k, v in obj.items() if k not in input_keys]
+    return "{" + "".join(parts)
+
+
+class Text(str):
+    """An output line already written as JSON text (the runner writes it as it is; no error)."""
