@@ -1,7 +1,7 @@
 """Scale figures of the streaming runner and the engine, measured side by side in one run.
 
     python3 benchmarks/bench_scale.py [--batch 10000,100000] [--pose 1000,10000] [--workers 1,2]
-                                      [--dask 2] [--strata 3] [--quick]
+                                      [--dask 2] [--strata 3] [--quick] [--batch-only]
 
 Printed (nothing is asserted; speed is never a test):
 
@@ -9,7 +9,9 @@ Printed (nothing is asserted; speed is never a test):
   size and ``--workers``: CPU time per line (this process and its workers; the cost of starting
   and warming, measured on a 64-line run, is subtracted), lines per CPU-second, lines per second
   of wall clock, and the peak RSS of the main process -- the streaming runner keeps it flat, so the
-  largest and the smallest input should differ by a few MB;
+  largest and the smallest input should differ by a few MB.  ``batch`` runs twice per size, with
+  its fast lane (:mod:`p3p_classify.io.lane`) and without (every line by the general path), with
+  the ratio of their lines per CPU-second and whether their outputs are the same bytes;
 * ``--scheduler local:K`` (dask LocalCluster) beside the local run: wall time and whether the bytes
   are the same;
 * per stratum of :data:`p3p_classify.research.strata.SAMPLERS`: the engine (``solve_point``: classify,
@@ -39,8 +41,11 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, ROOT)
 
 MEASURE = r"""
-import json, resource, sys, time
+import json, os, resource, sys, time
+from p3p_classify.cli import app
 from p3p_classify.cli.app import main
+if os.environ.get("BENCH_GENERAL_PATH"):        # batch without its fast lane: every line by solve_line
+    app.batch_line = app.solve_line
 t = time.perf_counter()
 code = main(sys.argv[1:])
 wall = time.perf_counter() - t
@@ -50,9 +55,13 @@ print(json.dumps({"code": code, "wall": wall, "rss_kb": me.ru_maxrss,
 """
 
 
-def _cli(args, stdout=subprocess.DEVNULL) -> dict:
-    """Run the command line in a fresh process; its exit code, wall and CPU seconds, peak RSS (KB)."""
+def _cli(args, stdout=subprocess.DEVNULL, general: bool = False) -> dict:
+    """Run the command line in a fresh process; its exit code, wall and CPU seconds, peak RSS (KB).
+    ``general``: ``batch`` without its fast lane (the general path for every line)."""
     env = {**os.environ, "PYTHONPATH": ROOT + os.pathsep + os.environ.get("PYTHONPATH", "")}
+    env.pop("BENCH_GENERAL_PATH", None)
+    if general:
+        env["BENCH_GENERAL_PATH"] = "1"
     out = subprocess.run([sys.executable, "-c", MEASURE, *map(str, args)], stdout=stdout, stderr=subprocess.PIPE,
                          text=True, env=env, check=False)
     return json.loads(out.stderr.strip().splitlines()[-1])
@@ -82,22 +91,34 @@ def batch_lines(scenes: list[str]) -> list[str]:
 
 
 def runner_table(command: str, unique: list[str], sizes, workers, tmp: str) -> None:
+    """CPU per line of ``command`` (start-up subtracted); for ``batch`` also the general path (no fast
+    lane) in the same run, interleaved, with the lane's speed-up and whether the bytes are the same."""
+    lanes = ("lane", "general") if command == "batch" else ("",)
     print(f"\n{command}: CPU per line with the start-up subtracted; RSS of the main process")
-    print(f"{'lines':>9} {'workers':>7} {'CPU us/line':>11} {'lines/CPU-s':>11} {'lines/s':>9} {'peak RSS':>9}")
+    print(f"{'lines':>9} {'workers':>7} {'path':>8} {'CPU us/line':>11} {'lines/CPU-s':>11} {'lines/s':>9} "
+          f"{'peak RSS':>9}")
     small = os.path.join(tmp, f"{command}-64.jsonl")
     _cycled(unique, 64, small)
     for w in workers:
-        base = _cli([command, small, "--workers", w, "-o", os.devnull])
+        base = {lane: _cli([command, small, "--workers", w, "-o", os.devnull], general=lane == "general")
+                for lane in lanes}
         for n in sizes:
             path = os.path.join(tmp, f"{command}-{n}.jsonl")
             if not os.path.exists(path):
                 _cycled(unique, n, path)
-            m = _cli([command, path, "--workers", w, "-o", os.devnull])
-            assert m["code"] == 0, m
-            cpu = max(m["cpu"] - base["cpu"], 1e-9) / (n - 64)
-            wall = max(m["wall"] - base["wall"], 1e-9)
-            print(f"{n:>9} {w:>7} {cpu * 1e6:>11.0f} {1 / cpu:>11.0f} {(n - 64) / wall:>9.0f} "
-                  f"{m['rss_kb'] / 1024:>7.1f}MB")
+            cpu, outs = {}, {}
+            for lane in lanes:
+                outs[lane] = os.path.join(tmp, f"out-{lane}")
+                m = _cli([command, path, "--workers", w, "-o", outs[lane]], general=lane == "general")
+                assert m["code"] == 0, m
+                cpu[lane] = max(m["cpu"] - base[lane]["cpu"], 1e-9) / (n - 64)
+                wall = max(m["wall"] - base[lane]["wall"], 1e-9)
+                print(f"{n:>9} {w:>7} {lane:>8} {cpu[lane] * 1e6:>11.0f} {1 / cpu[lane]:>11.0f} "
+                      f"{(n - 64) / wall:>9.0f} {m['rss_kb'] / 1024:>7.1f}MB")
+            if len(lanes) == 2:
+                same = open(outs["lane"], "rb").read() == open(outs["general"], "rb").read()
+                print(f"{'':>17} fast lane: {cpu['general'] / cpu['lane']:.2f}x the general path's lines per "
+                      f"CPU-second; same bytes: {'yes' if same else 'NO'}")
 
 
 def dask_table(command: str, unique: list[str], n: int, k: int, tmp: str) -> None:
@@ -196,6 +217,7 @@ def main(argv=None) -> None:
     ap.add_argument("--strata", type=int, default=3, help="points per stratum (0: skip)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--quick", action="store_true", help="small sizes, to check that the script runs")
+    ap.add_argument("--batch-only", action="store_true", help="only the batch table (lane and general path)")
     ns = ap.parse_args(argv)
     if ns.quick:
         ns.batch, ns.pose, ns.strata = "2000,8000", "300,1200", 1
@@ -205,6 +227,8 @@ def main(argv=None) -> None:
     scenes = _scenes(300, ns.seed)
     with tempfile.TemporaryDirectory() as tmp:
         runner_table("batch", batch_lines(scenes), sizes(ns.batch), workers, tmp)
+        if ns.batch_only:
+            return
         runner_table("pose-batch", scenes, sizes(ns.pose), workers, tmp)
         if ns.dask:
             dask_table("batch", batch_lines(scenes), sizes(ns.batch)[0], ns.dask, tmp)

@@ -103,7 +103,7 @@ def batch_line(line: str, digits: int = 30, exact: bool = False):
         return solve_line(line, digits, exact, (params, e))
     if res.route == fast_route:
         try:
-            body = None if exact else lane.result_text(res, digits)
+            body = None if exact else lane.result_text(res, digits, result_to_dict)
             if body is not None:
                 return lane.Text(lane.echo_text(obj, KEYS) + body)
             row = lane.answer(obj, result_to_dict(res, digits, exact), KEYS, result_keys())

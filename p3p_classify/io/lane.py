@@ -10,6 +10,9 @@ sees (number text, or strings), read by the same :func:`~p3p_classify.io.jsonl.e
 the output object is built by the same :func:`~p3p_classify.io.jsonl.merge` and
 :func:`~p3p_classify.io.jsonl.echo`.  What the lane shortcuts is only what cannot happen on its
 shape: duplicate keys, nesting, NaN/Infinity, undecodable bytes, missing keys, key clashes.
+The simplest spellings of a number ("-3/7", "12") are read directly (:func:`exact_values`), and
+a result of the certified fast path is written from a template (:func:`result_text`) instead of
+through its dictionary; everything about the result itself comes from the engine, unchanged.
 
 A line takes the lane when all of these hold (else None):
 
@@ -34,13 +37,14 @@ import re
 
 from flint import fmpq
 
-from p3p_classify.io.jsonl import _ENCODE, _NonFinite, _Number, _dump, echo, exact_value, merge
+from p3p_classify.io.jsonl import _ENCODE, RawJSON, _NonFinite, _Number, echo, exact_value, merge
 
 __all__ = ["parse", "exact_values", "answer", "result_text", "echo_text", "Text"]
 
 #: the scanner of :func:`p3p_classify.io.jsonl.record` (the same number and constant hooks), minus
 #: its per-pair duplicate check, which :func:`parse` replaces by counting quotes
-_DECODE = json.JSONDecoder(parse_float=_Number, parse_int=_Number, parse_constant=_NonFinite).decode
+_DECODER = json.JSONDecoder(parse_float=_Number, parse_int=_Number, parse_constant=_NonFinite)
+_DECODE, _SCAN = _DECODER.decode, _DECODER.scan_once
 
 _NUMBER_OR_TEXT = (str, _Number)
 _PLAIN = (str, _Number, bool, type(None))
@@ -51,7 +55,12 @@ def parse(line, input_keys: tuple, optional: tuple = ("id",)) -> dict | None:
     if type(line) is not str or "\\" in line:
         return None
     try:
-        obj = _DECODE(line)
+        if line[:1] == "{" and line[-1:] == "}":        # no space around: the scanner alone
+            obj, end = _SCAN(line, 0)
+            if end != len(line):
+                return None
+        else:
+            obj = _DECODE(line)
     except Exception:               # not JSON (also a BOM, a blank line, deep nesting): record says why
         return None
     if type(obj) is not dict:
@@ -113,33 +122,45 @@ _STR = json.encoder.c_encode_basestring_ascii or json.encoder.py_encode_basestri
 
 def _encoder():
     """``json.dumps`` of engine values (no NaN, nothing circular) without the per-call set-up of
-    ``json.dumps``: the C encoder built once (the same bytes; ``_ENCODE`` where there is no C encoder)."""
-    make = json.encoder.c_make_encoder
-    if make is None or json.encoder.c_encode_basestring_ascii is None:
+    ``json.dumps``: the C encoder built once -- checked to give ``json.dumps``'s bytes, else ``_ENCODE``."""
+    try:
+        encode = json.encoder.c_make_encoder(None, json.JSONEncoder().default, json.encoder.c_encode_basestring_ascii,
+                                             None, ": ", ", ", False, False, False)
+
+        def enc(value):
+            return "".join(encode(value, 0))
+        sample = {"a": [1, -2, None, True, False, "\u00e9\"x"], "b": {"c": 10 ** 30, "d": []}, "e": "", "f": 0.5}
+        return enc if enc(sample) == _ENCODE(sample) else _ENCODE
+    except Exception:               # no C encoder, or another signature
         return _ENCODE
-    encode = make(None, json.JSONEncoder().default, json.encoder.c_encode_basestring_ascii, None,
-                  ": ", ", ", False, False, False)
-    return lambda value: "".join(encode(value, 0))
 
 
 _ENC = _encoder()
 #: the text of the head of a result (components ... curves), per (components, sets, counts)
 _HEADS: dict = {}
+#: per number of digits: whether :func:`result_text` gave its reference's bytes on the first result
+_CHECKED: dict = {}
 
 
-def result_text(res, digits: int) -> str | None:
-    """``dumps(merge({}, {**result_to_dict(res, digits), "error": None}))`` without its braces' opening
-    ``{`` -- for a result of the certified fast path (no curve); None when ``res`` has another shape."""
+def result_text(res, digits: int, reference) -> str | None:
+    """The text of ``dumps(merge({}, {**reference(res, digits), "error": None}))`` after its opening
+    brace, for a result of the certified fast path (no curve of solutions); ``reference`` is
+    :func:`p3p_classify.io.report.result_to_dict`, the format.  None when ``res`` has another shape.
+
+    The head (components ... curves) is a template per classification, the solutions are written
+    here, the tail (vanishing ... error) is one call of the C encoder.  The first result of a
+    process (per ``digits``) is also written from ``reference`` and compared: if the format has
+    changed under the template, every later call returns None (the caller takes the general path)."""
     if res.infinite or res.curves:
         return None
     n_complex, n_real = res.n_complex, res.n_real
+    if type(n_complex) is not int or type(n_real) is not int:
+        return None
     key = (tuple(res.components), tuple(res.triangular_sets), n_complex, n_real)
     head = _HEADS.get(key)
     if head is None:
-        if type(n_complex) is not int or type(n_real) is not int:
-            return None
         head = (f'"components": {_ENC(key[0])}, "triangular_sets": {_ENC(key[1])}, '
-                f'"n_complex": {n_complex}, "n_real": {n_real}, "infinite": false, "curves": [], ')
+                f'"n_complex": {n_complex}, "n_real": {n_real}, "infinite": false, "curves": [], "solutions": [')
         if len(_HEADS) < 4096:
             _HEADS[key] = head
     sols = []
@@ -149,16 +170,24 @@ def result_text(res, digits: int) -> str | None:
         if type(m) is not int or type(xs) is not str or type(ys) is not str:
             return None
         sols.append(f'{{"x": {_STR(xs)}, "y": {_STR(ys)}, "multiplicity": {m}}}')
-    return (f'{head}"solutions": [{", ".join(sols)}], "vanishing": {_ENC(res.vanishing)}, '
-            f'"realizable": {_ENC(res.realizable)}, "table1": {_ENC(res.table1)}, '
-            f'"warnings": {_ENC(res.warnings)}, "error": null}}')
+    tail = _ENC({"vanishing": res.vanishing, "realizable": res.realizable, "table1": res.table1,
+                 "warnings": res.warnings, "error": None})
+    text = f'{head}{", ".join(sols)}], {tail[1:]}'
+    ok = _CHECKED.get(digits)
+    if ok is None:
+        ok = _CHECKED[digits] = _ENCODE(merge({}, {**reference(res, digits), "error": None})) == "{" + text
+    return text if ok else None
 
 
 def echo_text(obj: dict, input_keys: tuple) -> str:
-    """The echoed keys of a lane line as JSON text with the opening brace, as :func:`merge` and
-    :func:`~p3p_classify.io.jsonl.dumps` write them."""
-    parts = [f'{_STR(k)}: {_dump(echo(v))}, ' for k, v in obj.items() if k not in input_keys]
-    return "{" + "".join(parts)
+    """The opening brace and the echoed keys of a lane line (each followed by ``, ``), as
+    :func:`~p3p_classify.io.jsonl.merge` and :func:`~p3p_classify.io.jsonl.dumps` write them."""
+    text = "{"
+    for k, v in obj.items():
+        if k not in input_keys:
+            e = echo(v)
+            text += f'{_STR(k)}: {e if type(e) is RawJSON else _ENC(e)}, '
+    return text
 
 
 class Text(str):

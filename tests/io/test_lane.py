@@ -186,16 +186,40 @@ def test_every_stratum_gives_the_general_paths_bytes(name):
 
 def test_a_failing_solve_and_a_non_fast_result_are_solved_once(monkeypatch):
     import p3p_classify.engine.solve as solve
+    from p3p_classify.cli.app import result_keys
+    from p3p_classify.errors import PrecisionError
+    result_keys()                                   # solved once per process, before counting
     calls = []
     real = solve.solve_point
 
     def counting(params, *a, **k):
         calls.append(params)
+        if params[0] == fmpq(1, 5):
+            raise PrecisionError("a precision limit, for the test")
         return real(params, *a, **k)
     monkeypatch.setattr(solve, "solve_point", counting)
     monkeypatch.setattr("p3p_classify.cli.app._SOLVER", [])
-    line = '{"p": 0, "q": "1/2", "r": 0, "a": "1/3", "b": "2/3", "id": 7}'     # a degenerate point: exact route
-    text = _bytes(batch_line, line)
-    assert len(calls) == 1 and json.loads(text)["error"] is None
-    calls.clear()
-    assert _bytes(solve_line, line) == text and len(calls) == 1
+    failing = "precision limit reached: a precision limit, for the test"
+    for line, error in (('{"p": 0, "q": "1/2", "r": 0, "a": "1/3", "b": "2/3", "id": 7}', None),  # exact route
+                        ('{"p": "1/5", "q": 0.5, "r": "-3/8", "a": 1.25, "b": "3/4"}', failing)):
+        calls.clear()
+        text = _bytes(batch_line, line)
+        assert len(calls) == 1 and json.loads(text)["error"] == error
+        calls.clear()
+        assert _bytes(solve_line, line) == text and len(calls) == 1
+
+
+def test_a_changed_result_format_is_followed_not_the_template(monkeypatch):
+    import p3p_classify.cli.app as app
+    from p3p_classify.io.report import result_to_dict
+
+    def changed(res, digits=30, exact=False):
+        d = result_to_dict(res, digits, exact)
+        d["route"] = res.route                      # a new key, as a later format might add
+        return d
+    monkeypatch.setattr(app, "result_to_dict", changed)
+    monkeypatch.setattr(lane, "_CHECKED", {})
+    line = '{"p": "1/4", "q": 0.5, "r": "-3/8", "a": 1.25, "b": "3/4", "id": 7}'
+    assert '"route": "fast path"' in _bytes(batch_line, line)
+    _same(line)
+    assert lane._CHECKED == {30: False}
