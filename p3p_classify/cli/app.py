@@ -84,7 +84,7 @@ _SOLVER: list = []          # (solve_point, FAST_ROUTE), imported on the first b
 def batch_line(line: str, digits: int = 30, exact: bool = False):
     """:func:`solve_line`'s answer for one ``batch`` line, by the fast lane (:mod:`p3p_classify.io.lane`)
     when the line has the common shape and the certified fast path answers it -- then as its JSON
-    text already (:class:`~p3p_classify.io.lane.Text`); any other line, or any exception on the way,
+    text already (a ``str``, which the runner writes as it is); any other line, or any exception on the way,
     takes :func:`solve_line`, the reference (without solving the same parameters twice)."""
     obj = lane.parse(line, KEYS)
     if obj is None:
@@ -105,7 +105,7 @@ def batch_line(line: str, digits: int = 30, exact: bool = False):
         try:
             body = None if exact else lane.result_text(res, digits, result_to_dict)
             if body is not None:
-                return lane.Text(lane.echo_text(obj, KEYS) + body)
+                return lane.echo_text(obj, KEYS) + body
             row = lane.answer(obj, result_to_dict(res, digits, exact), KEYS, result_keys())
         except Exception:
             row = None

@@ -39,7 +39,7 @@ from flint import fmpq
 
 from p3p_classify.io.jsonl import _ENCODE, RawJSON, _NonFinite, _Number, echo, exact_value, merge
 
-__all__ = ["parse", "exact_values", "answer", "result_text", "echo_text", "Text"]
+__all__ = ["parse", "exact_values", "answer", "result_text", "echo_text"]
 
 #: the scanner of :func:`p3p_classify.io.jsonl.record` (the same number and constant hooks), minus
 #: its per-pair duplicate check, which :func:`parse` replaces by counting quotes
@@ -188,7 +188,3 @@ def echo_text(obj: dict, input_keys: tuple) -> str:
             e = echo(v)
             text += f'{_STR(k)}: {e if type(e) is RawJSON else _ENC(e)}, '
     return text
-
-
-class Text(str):
-    """An output line already written as JSON text (the runner writes it as it is; no error)."""

@@ -46,7 +46,6 @@ from concurrent.futures import Future
 
 from p3p_classify.errors import InputError, InternalError, describe
 from p3p_classify.io.jsonl import BOM, INTERNAL, decode_line, dumps
-from p3p_classify.io.lane import Text
 
 __all__ = ["run", "ordered_map", "scheduler_map", "backend", "add_scheduler_argument", "add_stream_arguments", "CHUNK"]
 
@@ -269,13 +268,13 @@ def scheduler_map(scheduler: str | None):
 def _run_chunk(job):
     """Worker: ``(fn, extra, start, lines)`` -> (the chunk's output lines as one text, ``\n`` after
     each; the error messages of its failed lines).  One string and a short list travel back, not
-    an object per line.  ``fn`` gives an output object, or the line's text already written
-    (:class:`p3p_classify.io.lane.Text`, a line without error)."""
+    an object per line.  ``fn`` gives an output object, or the line's JSON text already written
+    (a ``str``: a line without error, see :mod:`p3p_classify.io.lane`)."""
     fn, extra, _start, lines = job
     texts, errors = [], []
     for ln in lines:
         d = fn(ln, *extra)
-        if type(d) is Text:              # the fast lane's line, written already (no error)
+        if type(d) is str:               # the line's JSON text, written already (the fast lane; no error)
             texts.append(d)
             continue
         try:

@@ -159,7 +159,7 @@ def test_exact_values_reads_every_spelling_as_exact_value_does(text):
 
 def test_the_lane_is_taken_on_plain_lines_and_not_on_doubtful_ones():
     plain = '{"p": "1/4", "q": 0.5, "r": "-3/8", "a": 1.25, "b": "3/4", "id": 7}'
-    assert type(batch_line(plain)) is lane.Text
+    assert type(batch_line(plain)) is str
     assert type(batch_line(plain.replace('"id": 7', '"id": [7]'))) is dict
     for doubtful in (plain.replace('"id"', '"p"'), plain.replace('"id"', '"x"'), plain.replace("7", "NaN"),
                      "\ufeff" + plain, plain.replace('"1/4"', '"1\\/4"'), plain[:-1]):
