@@ -123,7 +123,13 @@ def bad_lines(n: int, rng: random.Random, good: list[str]) -> list[bytes]:
         if kind == 14:
             return line.replace('"p": ', '"p": Infinity, "P": ', 1).encode()
         return (line[:-1] + ', "id": ' + "1" * 5000 + "}").encode()
-    return [mutate(rng.choice(good)) for _ in range(n)]
+    def pick() -> str:          # half of them in json.dumps's spelling, where every mutation applies
+        line = rng.choice(good)
+        try:
+            return json.dumps(json.loads(line)) if rng.random() < 0.5 else line
+        except ValueError:      # an id of more digits than Python's int() reads
+            return line
+    return [mutate(pick()) for _ in range(n)]
 
 
 def run(tree: str, path: str, out: str, workers: int = 1) -> dict:
