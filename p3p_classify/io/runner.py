@@ -268,11 +268,15 @@ def scheduler_map(scheduler: str | None):
 def _run_chunk(job):
     """Worker: ``(fn, extra, start, lines)`` -> (the chunk's output lines as one text, ``\n`` after
     each; the error messages of its failed lines).  One string and a short list travel back, not
-    an object per line."""
+    an object per line.  ``fn`` gives an output object, or the line's JSON text already written
+    (a ``str``: a line without error, see :mod:`p3p_classify.io.lane`)."""
     fn, extra, _start, lines = job
     texts, errors = [], []
     for ln in lines:
         d = fn(ln, *extra)
+        if type(d) is str:               # the line's JSON text, written already (the fast lane; no error)
+            texts.append(d)
+            continue
         try:
             text = dumps(d)
         except (TypeError, ValueError, RecursionError) as e:       # a bug: still one line for this input line
