@@ -28,7 +28,7 @@ from flint import fmpq
 from p3p_classify.table.formulas import sides_through, v_value
 
 __all__ = ["SAMPLERS", "PARAMETRISATIONS", "small_rational", "cos_pair", "coplanar_angles", "on_a0", "on_k0",
-           "on_k0_a0", "on_m", "through_point", "double_point"]
+           "on_k0_a0", "on_m", "on_r_vanishing", "through_point", "double_point"]
 
 _ZERO, _ONE = fmpq(0), fmpq(1)
 
@@ -98,8 +98,19 @@ def _on_coplanar_k0(s1, s2, b):
     return on_k0(*coplanar_angles(s1, s2), b)
 
 
+def on_r_vanishing(s1, s2):
+    """The point of TS15's stratum (R = 0 identically: a0 = .. = a4 = 0) above coplanar rays (G = 0).
+
+    (p, q, r) from :func:`coplanar_angles`; then b (4 - r^2) = 4 - q^2 and a (4 - r^2) = q^2 + r^2 - p q r.
+    """
+    p, q, r = coplanar_angles(s1, s2)
+    d = 4 - r * r
+    return None if d == 0 else (p, q, r, (q * q + r * r - p * q * r) / d, (4 - q * q) / d)
+
+
 #: stratum name -> map from its free coordinates to (p, q, r, a, b).  Every sampled stratum of SAMPLERS is
-#: here; TS12's strata and a = 1 with p = +-r are only drawn by the search (their own distributions)
+#: here; TS12's strata and a = 1 with p = +-r are only drawn by the search (their own distributions), and
+#: TS12's and TS15's by tests/integration/test_derive.py (small rationals, as SAMPLERS draws them)
 PARAMETRISATIONS = {
     "generic": lambda p, q, r, a, b: (p, q, r, a, b),
     "a0=0": on_a0,
@@ -123,6 +134,7 @@ PARAMETRISATIONS = {
     "b=0,a=1,q=-2,p=-r": lambda r: (-r, fmpq(-2), r, _ONE, _ZERO),
     "coplanar rays": lambda s1, s2, a, b: (*coplanar_angles(s1, s2), a, b),
     "coplanar rays,K=0": _on_coplanar_k0,
+    "coplanar rays,R=0 (TS15)": on_r_vanishing,
     "seed I0=0": lambda a, b: (_ONE, _ZERO, _ZERO, a, b),          # I0 = p^2 - 1 at q = r = 0
 }
 

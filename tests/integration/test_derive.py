@@ -32,45 +32,35 @@ def test_curve_components_are_lines():
 
 # ---- sampling on the strata that strata.SAMPLERS has no sampler for (evidence, not proof) ----------
 
-def _ts12_point(rng):
-    """a0 = a5 = 0 with p r = 2 q: p = q = 0 (any r), or r = 2s, q = s p; a0 = 0 via a = m^2 b."""
-    from flint import fmpq
-    from p3p_classify.research.strata import small_rational
+# triangular set -> the strata.PARAMETRISATIONS entries that make up its stratum (TS12: a0 = a5 = 0 with
+# p r = 2 q, i.e. p = q = 0 or r = +-2, q = +-p; TS15: R = 0 identically, which forces coplanar rays)
+UNSAMPLED = {"TS12": ("p=q=0,a0=0 (TS12)", "r=2,q=p,a0=0 (TS12)", "r=-2,q=-p,a0=0 (TS12)"),
+             "TS15": ("coplanar rays,R=0 (TS15)",)}
+
+
+def _draw(rng, strata):
+    """A point of one of ``strata`` (chosen at random): small rational free coordinates, redrawn where undefined."""
+    from p3p_classify.research.strata import PARAMETRISATIONS, small_rational
     while True:
-        m, kind = small_rational(rng, -3, 3, 5), rng.randrange(3)
-        if kind == 0:
-            p_, q_, r_ = fmpq(0), fmpq(0), small_rational(rng, -3, 3, 5)
-        else:
-            s = 1 if kind == 1 else -1
-            p_ = small_rational(rng, -3, 3, 5)
-            q_, r_ = s * p_, fmpq(2 * s)
-        den = m * m + 1 - m * r_
-        if den != 0:
-            return p_, q_, r_, m * m / den, 1 / den
+        build = PARAMETRISATIONS[rng.choice(strata)]
+        point = build(*(small_rational(rng, -3, 3, 7) for _ in range(build.__code__.co_argcount)))
+        if point is not None:
+            return point
 
 
-def _ts15_point(rng):
-    """R = 0 identically: coplanar rays (G = 0), b (4 - r^2) = 4 - q^2, a (4 - r^2) = q^2 + r^2 - p q r."""
-    from p3p_classify.research.strata import cos_pair
-    while True:
-        (cb, sb), (cg, sg) = cos_pair(rng), cos_pair(rng)
-        q_, r_ = cb, cg
-        p_ = (cb * cg - sb * sg) / 2 if rng.random() < 0.5 else (cb * cg + sb * sg) / 2
-        if r_ * r_ != 4:
-            return p_, q_, r_, (q_ * q_ + r_ * r_ - p_ * q_ * r_) / (4 - r_ * r_), (4 - q_ * q_) / (4 - r_ * r_)
-
-
-@pytest.mark.parametrize("name, sampler", [("TS12", _ts12_point), ("TS15", _ts15_point)])
-def test_unsampled_strata_match_the_oracle(name, sampler):
+@pytest.mark.parametrize("name", sorted(UNSAMPLED))
+def test_unsampled_strata_match_the_oracle(name):
     """200 exact points on which `name` applies: the engine agrees with the independent route (verify=True)."""
     import random
 
     from p3p_classify.engine.solve import solve_point
+    from p3p_classify.research.strata import SAMPLERS
+    assert not set(UNSAMPLED[name]) & set(SAMPLERS)       # else the catalogue's sampling covers it already
     rng = random.Random(2026)
     hits = tries = 0
     while hits < 200:
         tries += 1
         assert tries < 1000
-        res = solve_point(sampler(rng), verify=True)      # raises on any disagreement with the oracle
+        res = solve_point(_draw(rng, UNSAMPLED[name]), verify=True)   # raises on any disagreement with the oracle
         assert res.triangular_sets
         hits += name in res.triangular_sets

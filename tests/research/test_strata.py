@@ -26,6 +26,7 @@ VANISH = {
     "b=0": ["b"], "b=0,a=1": ["b", "am1"],
     "b=0,a=1,q=2,p=r": ["b", "am1", "qm2", "pmr"], "b=0,a=1,q=-2,p=-r": ["b", "am1", "qp2", "ppr"],
     "coplanar rays": ["G"], "coplanar rays,K=0": ["G", "K"],
+    "coplanar rays,R=0 (TS15)": ["G", "a0", "a1", "a2", "a3", "a4"],
     "seed I0=0": ["I0"],
 }
 SPECIAL = {"small integers", "through a rational point", "double solution (det J = 0)"}   # not one stratum
