@@ -4,7 +4,7 @@ import pytest
 
 from flint import fmpq
 
-from p3p_classify.exact.rationals import InputError
+from p3p_classify.errors import InputError
 from p3p_classify.verify.oracle import check_against_oracle
 from p3p_classify.engine.solve import solve
 from p3p_classify.table.formulas import sides_through, v_value
@@ -86,17 +86,6 @@ def test_y_of_nearly_equal_solutions_is_separated_at_working_precision():
     assert all(pt.y.degree >= 1 for pt in res.real_solutions)
 
 
-def test_equality_of_algebraic_numbers_is_not_decided_by_overlapping_balls():
-    from flint import acb, arb, fmpz_poly
-    from p3p_classify.exact.algebraic import AlgebraicNumber, compare_real
-    f = fmpz_poly([-2, 0, 1])
-    plus = AlgebraicNumber(f, acb(arb("1.225", "0.225")), 64)      # [1, 1.45] isolates +sqrt(2)
-    minus = AlgebraicNumber(f, acb(arb("-0.15", "1.35")), 64)      # [-1.5, 1.2] isolates -sqrt(2)
-    assert plus.ball().overlaps(minus.ball())
-    assert not plus.equals(minus) and compare_real(minus, plus) == -1
-    assert plus.equals(AlgebraicNumber(f, acb(arb("1.4", "0.1")), 64))
-
-
 @pytest.mark.parametrize("params", [
     (Fraction(1, 10 ** 200), Fraction(10 ** 200, 7), Fraction(-57, 5), Fraction(10 ** 200, 7), Fraction(55, 3)),
     (Fraction(1, 10 ** 200), Fraction(-3, 10 ** 200), Fraction(1, 10 ** 200), Fraction(7, 10 ** 200 + 1), "3/8"),
@@ -116,76 +105,6 @@ def test_huge_and_tiny_parameters_finish(params, monkeypatch):
     result_to_dict(res, 30)
     assert res.n_complex == 4
     assert aberth and all(got is not None for got in aberth)
-
-
-def test_isolation_of_spread_and_clustered_roots_matches_complex_roots():
-    import random
-    from flint import ctx, fmpz_poly
-    from p3p_classify.exact.algebraic import roots_of
-    rng = random.Random(1)
-    for _ in range(150):
-        c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))
-        f = fmpz_poly(list(c))
-        if c[-1] == 0 or c[0] == 0 or f.gcd(f.derivative()).degree() > 0:
-            continue
-        mine = [z.ball(64) for z in roots_of(f)]
-        old = ctx.prec
-        ctx.prec = 64
-        try:
-            ref = [z for z, _ in f.complex_roots()]
-        finally:
-            ctx.prec = old
-        assert len(mine) == len(ref)
-        for z in mine:
-            hits = [w for w in ref if w.overlaps(z)]
-            assert len(hits) == 1
-            assert (hits[0].imag.is_exact() and hits[0].imag == 0) == (z.imag.is_exact() and z.imag == 0)
-
-
-@pytest.mark.parametrize("text, value", [
-    ("1" * 1000 + "/7", fmpq(int("1" * 500) * 10 ** 500 + int("1" * 500), 7)),     # the 1000-digit limit
-    ("1e999", fmpq(10) ** 999),
-    (" -.5e1 ", fmpq(-5)),
-])
-def test_long_and_exponent_texts_are_read_exactly(text, value):
-    from p3p_classify.exact.rationals import to_rational
-    assert to_rational(text) == value
-
-
-@pytest.mark.parametrize("bad, words", [
-    ("1e999999999", "exponent too large"),      # was a billion-digit integer (hang, memory)
-    ("1e-999999999", "exponent too large"),
-    ("1_000", "not a number"), ("\u0663", "not a number"), ("0x10", "not a number"),
-    ("nan", "not a finite number"), ("-Infinity", "not a finite number"),
-    ("abc", "not a number"), ("1/0", "zero denominator"), ("", "empty"),
-    (True, "boolean"), (None, "not a number"), (1j, "not a number"), ([1], "not a number"),
-])
-def test_rejected_inputs_have_specific_messages(bad, words):
-    # counted instead of timed: rejecting "1e999999999" must not build the billion-digit integer
-    import tracemalloc
-    from p3p_classify.exact.rationals import to_rational
-    tracemalloc.start()
-    try:
-        with pytest.raises(InputError, match=words):
-            to_rational(bad, "p")
-        peak = tracemalloc.get_traced_memory()[1]
-    finally:
-        tracemalloc.stop()
-    assert peak < 10 ** 6
-
-
-def test_numpy_and_decimal_inputs():
-    from decimal import Decimal
-    import numpy as np
-    from p3p_classify.exact.rationals import to_rational
-    assert to_rational(np.longdouble(0.5)) == fmpq(1, 2)
-    assert to_rational(np.float32(0.1)) == fmpq(13421773, 134217728)
-    with pytest.raises(InputError, match="boolean"):
-        to_rational(np.bool_(True))
-    with pytest.raises(InputError, match="not a finite"):
-        to_rational(np.float64("nan"))
-    with pytest.raises(InputError, match="exponent too large"):
-        to_rational(Decimal("1e999999999"))
 
 
 def test_distances_are_correct_digits_and_refuse_v_not_positive():

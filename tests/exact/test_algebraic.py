@@ -77,3 +77,22 @@ def test_digits_of_a_general_root_at_high_precision():
     with precision(n * 4):
         ref = arb(2).root(5)
     assert text[:n - 2] == ref.str(n + 10, radius=False)[:n - 2]
+
+
+def test_roots_of_spread_and_clustered_polynomials_match_complex_roots():
+    """One ball per root, each overlapping exactly one of flint's roots, real exactly where flint's is real."""
+    import random
+    rng = random.Random(1)
+    for _ in range(150):
+        c = tuple(rng.randint(-10 ** 6, 10 ** 6) * 2 ** rng.choice((0, 150, 300)) for _ in range(rng.choice((3, 5, 9))))
+        f = fmpz_poly(list(c))
+        if c[-1] == 0 or c[0] == 0 or f.gcd(f.derivative()).degree() > 0:
+            continue
+        mine = [z.ball(64) for z in roots_of(f)]
+        with precision(64):
+            ref = [z for z, _ in f.complex_roots()]
+        assert len(mine) == len(ref)
+        for z in mine:
+            hits = [w for w in ref if w.overlaps(z)]
+            assert len(hits) == 1
+            assert (hits[0].imag.is_exact() and hits[0].imag == 0) == (z.imag.is_exact() and z.imag == 0)

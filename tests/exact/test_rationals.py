@@ -1,4 +1,5 @@
-"""Exact input: the documented size limit (1000 digits in numerator and denominator, as written)."""
+"""Exact input: the documented size limit (1000 digits in numerator and denominator, as written), the
+accepted forms of text and number, and a specific error for everything else."""
 from decimal import Decimal
 from fractions import Fraction
 
@@ -15,6 +16,7 @@ from tests.conftest import run_cli
                                                                             fmpq(-int("7" * 1000), int("3" * 1000))),
     ("0.5" + "0" * 990, fmpq(1, 2)), ("1.25e2", fmpq(125)), (".5", fmpq(1, 2)), ("5.", fmpq(5)), ("+3/-7", fmpq(-3, 7)),
     ("0e-999999", fmpq(0)), ("  -1/3 ", fmpq(-1, 3)), ("1E+3", fmpq(1000)),
+    ("1" * 1000 + "/7", fmpq(int("1" * 1000), 7)), ("1e999", fmpq(10) ** 999), (" -.5e1 ", fmpq(-5)),
 ])
 def test_within_the_limit_is_read_exactly(text, value):
     assert to_rational(text) == value
@@ -49,3 +51,36 @@ def test_cli_refuses_huge_exponents_at_once():
     assert out.returncode == 2 and "exponent too large" in out.stderr and "Traceback" not in out.stderr
     out = run_cli("batch", "-", stdin='{"p": %s, "q": 1, "r": 1, "a": 1, "b": 1}\n' % ("1" * 10 ** 6), timeout=60)
     assert out.returncode == 0 and "too many digits" in out.stdout
+
+
+@pytest.mark.parametrize("bad, words", [
+    ("1e999999999", "exponent too large"),      # was a billion-digit integer (hang, memory)
+    ("1e-999999999", "exponent too large"),
+    ("1_000", "not a number"), ("\u0663", "not a number"), ("0x10", "not a number"),
+    ("nan", "not a finite number"), ("-Infinity", "not a finite number"),
+    ("abc", "not a number"), ("1/0", "zero denominator"), ("", "empty"),
+    (True, "boolean"), (None, "not a number"), (1j, "not a number"), ([1], "not a number"),
+])
+def test_rejected_inputs_have_specific_messages(bad, words):
+    # counted instead of timed: rejecting "1e999999999" must not build the billion-digit integer
+    import tracemalloc
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match=words):
+            to_rational(bad, "p")
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10 ** 6
+
+
+def test_numpy_and_decimal_inputs():
+    import numpy as np
+    assert to_rational(np.longdouble(0.5)) == fmpq(1, 2)
+    assert to_rational(np.float32(0.1)) == fmpq(13421773, 134217728)
+    with pytest.raises(InputError, match="boolean"):
+        to_rational(np.bool_(True))
+    with pytest.raises(InputError, match="not a finite"):
+        to_rational(np.float64("nan"))
+    with pytest.raises(InputError, match="exponent too large"):
+        to_rational(Decimal("1e999999999"))
