@@ -18,7 +18,9 @@ solutions of two polynomials P1, P2 in (t, u, y) over K, exactly:
   by an exact gcd in K[u] (does the numerator vanish at this root?).
 
 No float decides anything: every decision is either an exact computation in K or a
-ball that excludes a value.
+ball that excludes a value.  Every refinement follows the one precision policy
+(:mod:`p3p_classify.exact.precision`): no built-in cap, so valid input is always decided; a cap
+the caller sets (``set_precision_cap``) raises :class:`~p3p_classify.errors.PrecisionError`.
 
 >>> from flint import fmpq_mpoly_ctx, fmpq_poly
 >>> K = NumberField(fmpq_poly([-2, 0, 1]), 1)           # Q(sqrt 2), the positive root
@@ -30,17 +32,18 @@ from __future__ import annotations
 
 from flint import acb, acb_poly, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.errors import InternalError, PrecisionError
+from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q
-from p3p_classify.exact.precision import precision
 from p3p_classify.exact.bivariate import inverse_mod
+from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
 
 __all__ = ["NumberField", "count_solutions", "TXY", "TUY"]
 
 TXY = fmpq_mpoly_ctx.get(("t", "x", "y"), "lex")
 TUY = fmpq_mpoly_ctx.get(("t", "u", "y"), "lex")
 SHEARS = (fmpq(1, 3), fmpq(-2, 5), fmpq(3, 7), fmpq(-5, 11), fmpq(7, 13), fmpq(2), fmpq(-3), fmpq(11, 17))
-MAX_PREC = 1 << 14
+#: Precision of the first isolation of a polynomial's roots over K (then refined by the policy).
+ISOLATION_PREC = 2 * BASE_PREC
 
 
 class NumberField:
@@ -84,15 +87,14 @@ class NumberField:
         c = self.reduce(c)
         if c == 0:
             return 0
-        prec = 64
-        while prec <= MAX_PREC:
+        prec = BASE_PREC
+        while True:                    # c(t0) != 0 (m is irreducible and does not divide c): the balls exclude 0
             v = self.ball(c, prec).real
             if v > 0:
                 return 1
             if v < 0:
                 return -1
-            prec *= 2
-        raise PrecisionError("could not decide a sign in a number field")
+            prec = next_precision(prec, "the sign of a number-field element")
 
 
 # ---- polynomials in u over K: lists of reduced fmpq_poly (in t), low degree first ------------------
@@ -162,23 +164,30 @@ def _balls(K, f, prec):
         return acb_poly([K.ball(c, prec) for c in f])
 
 
-def _isolate(K, f):
-    """Isolating balls of the roots of the squarefree f in K[u] (certified by arb)."""
-    prec = 128
-    while prec <= MAX_PREC:
+def _isolate(K, f, prec=ISOLATION_PREC, tol=False):
+    """(isolating balls of the roots of the squarefree f in K[u], certified by arb; the precision used).
+
+    Starts at ``prec`` and raises it by the policy until arb certifies one ball per root; with
+    ``tol`` the balls are also refined to a radius of about 2^(-prec/2).
+    """
+    prec = check_precision(prec, "isolating the roots of a polynomial over a number field")
+    while True:
         try:
             with precision(prec):
-                return _balls(K, f, prec).roots(maxprec=4 * prec), prec
-        except ValueError:
-            prec *= 2
-    raise PrecisionError("could not isolate the roots of a polynomial over a number field")
+                return _balls(K, f, prec).roots(tol=arb(2) ** (-(prec // 2)) if tol else None,
+                                                maxprec=4 * prec), prec
+        except ValueError:             # arb could not certify the isolation at this precision
+            prec = next_precision(prec, "isolating the roots of a polynomial over a number field")
 
 
-def _is_real(i, roots) -> bool | None:
+def _is_real(i, roots, prec) -> bool | None:
+    """Is root i real (True: its ball meets the real axis and no other root's ball meets its mirror
+    image), not real (False: its ball misses the axis), or not yet known (None)?"""
     z = roots[i]
     if not z.imag.contains(0):
         return False
-    mirror = z.conjugate()
+    with precision(prec):              # conjugate() rounds to flint's precision: at 53 bits the mirror of a
+        mirror = z.conjugate()         # tight ball grew over a close real neighbour, and nothing was decided
     if all(not mirror.overlaps(w) for j, w in enumerate(roots) if j != i):
         return True
     return None
@@ -291,14 +300,11 @@ def _classify_roots(K, s, pieces, parts, V, positive):
             if len(h) <= 1:
                 continue
             roots, prec = _isolate(K, h)
-            for i in range(len(roots)):
-                flag, work = _is_real(i, roots), prec
-                while flag is None:
-                    work *= 2
-                    if work > MAX_PREC:
-                        raise PrecisionError("could not decide whether a root is real")
-                    roots, _ = _isolate_at(K, h, work)
-                    flag = _is_real(i, roots)
+            flags = [_is_real(i, roots, prec) for i in range(len(roots))]
+            while None in flags:       # refine all balls together: one list, so indices keep their roots
+                roots, prec = _isolate(K, h, next_precision(prec, "deciding whether a root is real"), tol=True)
+                flags = [_is_real(i, roots, prec) for i in range(len(roots))]
+            for i, flag in enumerate(flags):
                 out["n_complex"] += 1
                 out["multiplicities"].append(m)
                 if flag:
@@ -309,12 +315,6 @@ def _classify_roots(K, s, pieces, parts, V, positive):
     out["multiplicities"].sort()
     out["physical_multiplicities"].sort()
     return out
-
-
-def _isolate_at(K, f, prec):
-    """Isolating balls refined to a radius of about 2^(-prec/2)."""
-    with precision(prec):
-        return _balls(K, f, prec).roots(tol=arb(2) ** (-(prec // 2)), maxprec=4 * prec), prec
 
 
 def _physical(K, s, F, z, A, B, V, positive) -> bool:
@@ -354,17 +354,18 @@ def _sign_at_root(K, F, z, f) -> int:
     """Exact sign of f(u*) at the real root u* of F isolated by the ball z."""
     if not f:
         return 0
-    prec = 128
+    prec = ISOLATION_PREC
     value = _eval_ball(K, f, z, prec).real
     if not value.contains(0):
         return 1 if value > 0 else -1
     g = _gcd(K, F, f)
     if len(g) > 1:
-        # does u* belong to g?  g's roots are roots of F; match them to z
+        # does u* belong to g?  g's roots are roots of F; match them to z.  Terminates: once the balls
+        # are small, one root of F meets z, and either no root of g meets it or one meets it alone
         work = prec
-        while work <= MAX_PREC:
-            groots, _ = _isolate_at(K, g, work)
-            froots, _ = _isolate_at(K, F, work)
+        while True:
+            groots, _ = _isolate(K, g, work, tol=True)
+            froots, work = _isolate(K, F, work, tol=True)
             mine = [w for w in froots if w.overlaps(z)]
             if len(mine) == 1:
                 hit = [w for w in groots if w.overlaps(mine[0])]
@@ -373,12 +374,12 @@ def _sign_at_root(K, F, z, f) -> int:
                     break
                 if len(hit) == 1 and not any(h is o for h in hit for o in others):
                     return 0
-            work *= 2
+            work = next_precision(work, "deciding whether a root over a number field is a common root")
     # f(u*) != 0: refine the root until the value's ball excludes 0
     work = prec
-    while work <= MAX_PREC:
-        work *= 2
-        froots, _ = _isolate_at(K, F, work)
+    while True:
+        work = next_precision(work, "the sign of a polynomial at a root over a number field")
+        froots, work = _isolate(K, F, work, tol=True)
         mine = [w for w in froots if w.overlaps(z)]
         if len(mine) == 1:
             z = mine[0]
@@ -387,7 +388,6 @@ def _sign_at_root(K, F, z, f) -> int:
             value = _eval_ball(K, f, z, work).real
             if not value.contains(0):
                 return 1 if value > 0 else -1
-    raise PrecisionError("could not decide a sign at a root over a number field")
 
 
 def multiplicity_at(K: NumberField, P1, P2, x0, y0) -> int:
