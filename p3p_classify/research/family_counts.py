@@ -7,7 +7,7 @@ from __future__ import annotations
 from flint import acb, fmpq, fmpq_poly, fmpz_poly
 
 from p3p_classify.exact.algebraic import AlgebraicNumber, roots_of
-from p3p_classify.exact.precision import BASE_PREC
+from p3p_classify.exact.precision import BASE_PREC, next_precision
 from p3p_classify.research.family_systems import FamilySystem, camera_components, components_at
 from p3p_classify.research.curves import engine_counts, solution_counts
 from p3p_classify.research.numberfield import NumberField
@@ -41,7 +41,7 @@ def _gap_rational(left: AlgebraicNumber, right: AlgebraicNumber) -> fmpq:
         if a < b:
             from p3p_classify.exact.algebraic import arb_interval
             return simplest_between(arb_interval(a)[1], arb_interval(b)[0])
-        prec *= 2
+        prec = next_precision(prec, "separating two consecutive critical values")
 
 
 def short_isolating_interval(z: AlgebraicNumber) -> tuple:
@@ -58,7 +58,7 @@ def short_isolating_interval(z: AlgebraicNumber) -> tuple:
         slo, shi = simplest_between(lo - width * 4, lo), simplest_between(hi, hi + width * 4)
         if all(_outside(w, slo, shi, max(prec, BASE_PREC)) for w in others):
             return slo, shi
-        prec *= 2
+        prec = next_precision(prec, "a short isolating interval of a critical value")
 
 
 def _outside(w: AlgebraicNumber, lo: fmpq, hi: fmpq, prec: int) -> bool:

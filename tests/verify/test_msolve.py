@@ -229,6 +229,34 @@ def recorded(monkeypatch):
     return answers
 
 
+def _shrinking_boxes(monkeypatch, x0):
+    """msolve replaced by one real solution (x0, 1) in boxes of width 2^-precision, and no solution with x = 0."""
+    calls = []
+
+    def fake_solve(params, precision=ms.DEFAULT_PRECISION, extra=(), binary=None):
+        calls.append(precision)
+        if extra:
+            return ms.MsolveSolutions("no solution", [], 0, 0, precision)
+        w = fmpq(1, 2 ** precision)
+        return ms.MsolveSolutions("zero-dimensional", [((x0 - w, x0 + w), (1 - w, 1 + w))], 4, 4, precision)
+    monkeypatch.setattr(ms, "msolve_solve", fake_solve)
+    return calls
+
+
+def test_box_refinement_has_no_built_in_cap_and_follows_a_callers_cap(monkeypatch):
+    # x = 2^-20000 > 0: boxes decide its sign only past 2^14 bits, where the refinement used to stop
+    from p3p_classify.errors import PrecisionError
+    from p3p_classify.exact.precision import precision_cap
+    params = (1, 1, 0, 1, 1)
+    calls = _shrinking_boxes(monkeypatch, fmpq(1, 2 ** 20000))
+    count, sols = ms.physical_count(params, ms.msolve_solve(params))
+    assert count == 1 and sols.precision > 20000 and max(calls) == sols.precision
+    with precision_cap(4096), pytest.raises(PrecisionError, match="msolve's boxes"):
+        ms.physical_count(params, ms.msolve_solve(params))
+    _shrinking_boxes(monkeypatch, -fmpq(1, 2 ** 20000))
+    assert ms.physical_count(params, ms.msolve_solve(params))[0] == 0
+
+
 def test_verify_agrees_on_recorded_answers(recorded):
     cases = {("5/4", "5/4", "5/4", 1, 1): FISCHLER_BOLLES, ("9/4", 0, 0, "13/68", "13/34"): SWAPPED_PLAIN,
              (1, 1, -2, 0, 2): NO_REAL}
