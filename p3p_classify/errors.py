@@ -8,8 +8,9 @@ message in ``"error"`` (see :data:`EXIT_CODES`).
   zero denominator, wrong shapes or keys, a value beyond a documented limit;
 * :class:`GeometryError` (an ``InputError``): world points or bearings that are no P3P
   scene (coincident or collinear points, a zero bearing, ...);
-* :class:`PrecisionError` (also an ``ArithmeticError``): a refinement stopped at a cap
-  that protects the caller (the answer would need more precision than allowed);
+* :class:`PrecisionError` (also an ``ArithmeticError``): a refinement would pass the
+  precision cap the caller set (:func:`~p3p_classify.exact.precision.set_precision_cap`;
+  there is none by default, so valid input never raises it);
 * :class:`InternalError` (also a ``RuntimeError``): a self-check failed (two routes
   disagree, a root was lost).  This is a bug in p3p_classify: please report it.
 
@@ -35,7 +36,7 @@ class GeometryError(InputError):
 
 
 class PrecisionError(P3PError, ArithmeticError):
-    """A refinement reached a cap that protects the caller (not a property of the input)."""
+    """A refinement would pass the caller's precision cap (``set_precision_cap``; none by default)."""
 
 
 class InternalError(P3PError, RuntimeError):
