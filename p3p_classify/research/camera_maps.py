@@ -31,11 +31,12 @@ from numbers import Integral
 
 from flint import arb, fmpq, fmpq_poly
 
-from p3p_classify.errors import GeometryError, InputError, PrecisionError
+from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.exact.quartic import certified_real_roots
 from p3p_classify.exact.rationals import to_rational
+from p3p_classify.table.formulas import camera_es, side_parameters
 
 __all__ = ["camera_map", "CameraMap", "parse_plane", "world_triangle", "rational_plane", "MAX_CELLS"]
 
@@ -173,8 +174,7 @@ def _plane_coordinates(P, origin, e1, e2):
 
 def _cell_context(points):
     A, B, C = points
-    c2 = la.norm2(la.sub(B, A))
-    return A, B, C, la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+    return (A, B, C, *side_parameters(A, B, C))
 
 
 def count_cell(points, O, circle) -> tuple:
@@ -194,10 +194,7 @@ def count_cell(points, O, circle) -> tuple:
         fast = _fast_count(a, b, dA, dB, dC, gAB, gBC, gAC)
         if fast is not None:
             return fast, "certified"
-    try:
-        counts = _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC)
-    except PrecisionError:
-        return None, "border"
+    counts = _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC)    # exact: a PrecisionError only past a caller's cap
     if counts["curve"]:                     # a curve of solutions with physical points
         return None, "curve"
     if counts["curves"]:                    # only outside the physical region: the count stays finite
@@ -258,9 +255,7 @@ def _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC) -> dict:
     from p3p_classify.research.curves import solution_counts
     from p3p_classify.research.numberfield import TXY, NumberField
     _, x, y = TXY.gens()
-    P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
-    P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
-    V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
+    P1, P2, V = camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, x, y)
     return solution_counts(NumberField.rational(0), P1, P2, V, ("xi", "eta"))
 
 

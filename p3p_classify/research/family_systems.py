@@ -11,6 +11,7 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.research.expressions import RationalFunction
 from p3p_classify.research.numberfield import TXY
 from p3p_classify.table.decomposition import CONDITIONS, TABLE
+from p3p_classify.table.formulas import camera_coplanarity, camera_es, side_parameters
 
 __all__ = ["FamilySystem", "parameter_system", "camera_system", "condition_polynomials", "camera_condition_norms",
            "camera_components", "components_at", "in_t", "USED_CONDITIONS"]
@@ -75,16 +76,12 @@ def camera_system(points, camera) -> FamilySystem:
         return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
     dA, dB, dC = dot(vA, vA), dot(vB, vB), dot(vC, vC)      # D^2 d^2
     gAB, gBC, gAC = dot(vA, vB), dot(vB, vC), dot(vA, vC)
-    c2 = la.norm2(la.sub(B, A))
-    a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
-    P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
-    P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
-    V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
+    a, b = side_parameters(A, B, C)
+    P1, P2, V = camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, x, y)
     sys_ = FamilySystem("camera", P1, P2, V, [c.den for c in O])
     sys_.distances = [in_t(d) for d in (dA, dB, dC)]
     # coplanar rays: G = p^2 + q^2 + r^2 - p q r - 4 is rational in t; its numerator times dA dB dC
-    G = 4 * gBC ** 2 * dA + 4 * gAC ** 2 * dB + 4 * gAB ** 2 * dC - 8 * gAB * gBC * gAC - 4 * dA * dB * dC
-    sys_.coplanar = in_t(G)
+    sys_.coplanar = in_t(camera_coplanarity(dA, dB, dC, gAB, gBC, gAC))
     sys_.products = tuple(in_t(2 * g) for g in (gBC, gAC, gAB))      # 2 f_B.f_C, 2 f_A.f_C, 2 f_A.f_B
     sys_.norms = tuple(sys_.distances)
     sys_.sides = (a, b)

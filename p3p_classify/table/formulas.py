@@ -7,7 +7,10 @@ With x = X/Z, y = Y/Z (X = |OA|, Y = |OB|, Z = |OC|) and c' = |AB|:
 * p1 and p2 are linear in a and b, so a point (x, y) with v != 0 solves ES exactly for
   ``a = (y^2 - p y + 1) / v`` and ``b = (x^2 - q x + 1) / v`` (:func:`sides_through`);
 * from a scene: ``p, q, r = 2 cos`` of the angles BOC, AOC, AOB (:func:`cosine_parameters`)
-  and ``a = |BC|^2 / |AB|^2``, ``b = |AC|^2 / |AB|^2`` (:func:`side_parameters`).
+  and ``a = |BC|^2 / |AB|^2``, ``b = |AC|^2 / |AB|^2`` (:func:`side_parameters`);
+* ES, v and G for a camera at O given by the squared distances d_A = |A - O|^2 (etc.) and the
+  products g_AB = (A - O).(B - O) (etc.), free of square roots (:func:`camera_es`,
+  :func:`camera_coplanarity`).
 
 Every function works on any numbers that support ``+ - * /`` (fmpq, arb, flint
 polynomials, Fractions, ...).
@@ -24,7 +27,8 @@ from flint import fmpq_poly
 
 from p3p_classify.exact import linalg as la
 
-__all__ = ["v_value", "v_in_y", "sides_through", "cosine_parameters", "side_parameters"]
+__all__ = ["v_value", "v_in_y", "sides_through", "cosine_parameters", "side_parameters", "camera_es",
+           "camera_coplanarity"]
 
 
 def v_value(x, y, r):
@@ -52,3 +56,20 @@ def side_parameters(A, B, C) -> tuple:
     """(a, b) = (|BC|^2, |AC|^2) / |AB|^2 for world points A, B, C."""
     c2 = la.norm2(la.sub(B, A))
     return la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+
+
+def camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, xi, eta) -> tuple:
+    """(d_C p1, d_C p2, d_C v) for a camera at O, in the rescaled unknowns xi = x |OC|/|OA|, eta = y |OC|/|OB|.
+
+    ``dA, dB, dC`` are the squared distances |A - O|^2, ..., ``gAB, gBC, gAC`` the products
+    (A - O).(B - O), ...; then p = 2 gBC / (|OB||OC|) etc., and the square roots cancel.  The
+    rescaling is positive, so x > 0, y > 0, v > 0 exactly when xi > 0, eta > 0 and d_C v > 0.
+    """
+    return ((1 - a) * dB * eta ** 2 - a * dA * xi ** 2 - 2 * gBC * eta + 2 * a * gAB * xi * eta + dC,
+            (1 - b) * dA * xi ** 2 - b * dB * eta ** 2 - 2 * gAC * xi + 2 * b * gAB * xi * eta + dC,
+            dA * xi ** 2 + dB * eta ** 2 - 2 * gAB * xi * eta)
+
+
+def camera_coplanarity(dA, dB, dC, gAB, gBC, gAC):
+    """d_A d_B d_C G, with G = p^2 + q^2 + r^2 - p q r - 4 (zero when the rays are coplanar), as in :func:`camera_es`."""
+    return 4 * gBC ** 2 * dA + 4 * gAC ** 2 * dB + 4 * gAB ** 2 * dC - 8 * gAB * gBC * gAC - 4 * dA * dB * dC
