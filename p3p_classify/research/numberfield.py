@@ -30,11 +30,14 @@ the caller sets (``set_precision_cap``) raises :class:`~p3p_classify.errors.Prec
 """
 from __future__ import annotations
 
-from flint import acb, acb_poly, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from math import lcm
+
+from flint import acb, acb_poly, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
 
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q
 from p3p_classify.exact.bivariate import inverse_mod
+from p3p_classify.exact.isolation import isolate
 from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
 
 __all__ = ["NumberField", "count_solutions", "TXY", "TUY"]
@@ -61,6 +64,11 @@ class NumberField:
             self._rational = fmpq(root)
             m = fmpq_poly([-self._rational, 1])
         self.m = fmpq_poly(m)
+
+    @property
+    def is_rational(self) -> bool:
+        """K = Q (t0 rational, m = t - t0)."""
+        return self._rational is not None
 
     @classmethod
     def rational(cls, value) -> "NumberField":
@@ -171,6 +179,12 @@ def _isolate(K, f, prec=ISOLATION_PREC, tol=False):
     ``tol`` the balls are also refined to a radius of about 2^(-prec/2).
     """
     prec = check_precision(prec, "isolating the roots of a polynomial over a number field")
+    if K.is_rational:                  # exact rational coefficients: the exact layer's isolation, which
+        den = 1                        # also separates tight clusters (arb's roots() needs ~2^(k/32) bits at 2^-k)
+        for c in f:
+            den = lcm(den, int(c[0].q)) if c != 0 else den
+        ints = fmpz_poly([int(c[0] * den) if c != 0 else 0 for c in f])
+        return list(isolate(ints, prec)), prec
     while True:
         try:
             with precision(prec):

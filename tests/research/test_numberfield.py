@@ -48,3 +48,16 @@ def test_a_caller_cap_is_a_precision_error():
     t, x, y = TXY.gens()
     with precision_cap(64), pytest.raises(PrecisionError, match="number field"):
         count_solutions(_sqrt2_field(), (x - t) * (x - _below_sqrt2(20)), y - x, x)
+
+
+def test_a_tight_cluster_over_q_is_separated():
+    # x = 1 and x = 1 + 10^-300: arb's roots() gains ~32 bits of a cluster per doubling of its precision (it
+    # stopped at the old cap); over Q the exact layer's isolation separates them
+    t, x, y = TXY.gens()
+    e = fmpq(1, 10 ** 300)
+    got = count_solutions(NumberField.rational(0), (x - 1) * (x - 1 - e), y - x, x)
+    assert (got["n_complex"], got["n_real"], got["n_physical"]) == (2, 2, 2)
+    got = count_solutions(NumberField.rational(0), (x - 1) * (x - 1) + e * e, y - x, x)    # 1 +- i 10^-300
+    assert (got["n_complex"], got["n_real"]) == (2, 0)
+    got = count_solutions(NumberField.rational(0), (x - 1) * (x + 1 + e), y - x, x - 2 * y)   # V = -x at x = 1
+    assert (got["n_real"], got["n_physical"]) == (2, 0)
