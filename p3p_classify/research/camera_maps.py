@@ -36,7 +36,7 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.exact.quartic import certified_real_roots
 from p3p_classify.exact.rationals import to_rational
-from p3p_classify.table.formulas import camera_es, side_parameters
+from p3p_classify.table.formulas import camera_es, camera_es_in_eta, side_parameters
 
 __all__ = ["camera_map", "CameraMap", "parse_plane", "world_triangle", "rational_plane", "MAX_CELLS"]
 
@@ -205,10 +205,8 @@ def count_cell(points, O, circle) -> tuple:
 
 def _coefficients(a, b, dA, dB, dC, gAB, gBC, gAC):
     """(alpha2, alpha1, alpha0), (beta2, beta1, beta0) in Q[xi]: the rescaled p1, p2 as quadratics in eta."""
-    X = fmpq_poly([0, 1])
-    al = (fmpq_poly([(1 - a) * dB]), 2 * a * gAB * X - 2 * gBC, fmpq_poly([dC]) - a * dA * X * X)
-    be = (fmpq_poly([-b * dB]), 2 * b * gAB * X, (1 - b) * dA * X * X - 2 * gAC * X + dC)
-    return al, be
+    zero = fmpq_poly([0])
+    return tuple(tuple(c + zero for c in p) for p in camera_es_in_eta(a, b, dA, dB, dC, gAB, gBC, gAC, fmpq_poly([0, 1])))
 
 
 def _fast_count(a, b, dA, dB, dC, gAB, gBC, gAC):

@@ -28,7 +28,7 @@ from flint import fmpq_poly
 from p3p_classify.exact import linalg as la
 
 __all__ = ["v_value", "v_in_y", "sides_through", "cosine_parameters", "side_parameters", "camera_es",
-           "camera_coplanarity"]
+           "camera_es_in_eta", "camera_coplanarity"]
 
 
 def v_value(x, y, r):
@@ -65,9 +65,16 @@ def camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, xi, eta) -> tuple:
     (A - O).(B - O), ...; then p = 2 gBC / (|OB||OC|) etc., and the square roots cancel.  The
     rescaling is positive, so x > 0, y > 0, v > 0 exactly when xi > 0, eta > 0 and d_C v > 0.
     """
-    return ((1 - a) * dB * eta ** 2 - a * dA * xi ** 2 - 2 * gBC * eta + 2 * a * gAB * xi * eta + dC,
-            (1 - b) * dA * xi ** 2 - b * dB * eta ** 2 - 2 * gAC * xi + 2 * b * gAB * xi * eta + dC,
+    (a2, a1, a0), (b2, b1, b0) = camera_es_in_eta(a, b, dA, dB, dC, gAB, gBC, gAC, xi)
+    return (a2 * eta ** 2 + a1 * eta + a0, b2 * eta ** 2 + b1 * eta + b0,
             dA * xi ** 2 + dB * eta ** 2 - 2 * gAB * xi * eta)
+
+
+def camera_es_in_eta(a, b, dA, dB, dC, gAB, gBC, gAC, xi) -> tuple:
+    """The two polynomials of :func:`camera_es` as quadratics in eta: their coefficients of
+    (eta^2, eta, 1), each a polynomial in ``xi``."""
+    return (((1 - a) * dB, 2 * a * gAB * xi - 2 * gBC, dC - a * dA * xi ** 2),
+            (-b * dB, 2 * b * gAB * xi, (1 - b) * dA * xi ** 2 - 2 * gAC * xi + dC))
 
 
 def camera_coplanarity(dA, dB, dC, gAB, gBC, gAC):

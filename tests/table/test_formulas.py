@@ -40,8 +40,9 @@ def test_parameters_of_a_scene():
 
 
 def test_camera_es_is_es_rescaled():
-    # world points at rational distances from O = 0 (Pythagorean triples), so p, q, r are rational: camera_es at
-    # (xi, eta) must be |OC|^2 times ES and v at x = xi |OA|/|OC|, y = eta |OB|/|OC|; the coplanarity dA dB dC G
+    # world points at rational distances from O = 0 (Pythagorean triples), so p, q, r are rational: camera_es
+    # (built on camera_es_in_eta) at (xi, eta) must be |OC|^2 times ES and v at x = xi |OA|/|OC|,
+    # y = eta |OB|/|OC|, and camera_coplanarity dA dB dC G
     rng = random.Random(4)
     A, B, C = (3, 4, 0), (0, 5, 12), (fmpq(2), fmpq(3), fmpq(6))          # |A| = 5, |B| = 13, |C| = 7
     nA, nB, nC = fmpq(5), fmpq(13), fmpq(7)
