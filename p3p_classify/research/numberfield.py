@@ -30,12 +30,13 @@ the caller sets (``set_precision_cap``) raises :class:`~p3p_classify.errors.Prec
 """
 from __future__ import annotations
 
+from functools import lru_cache
 from math import lcm
 
 from flint import acb, acb_poly, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
 
 from p3p_classify.errors import InternalError
-from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, roots_of
 from p3p_classify.exact.bivariate import inverse_mod
 from p3p_classify.exact.isolation import isolate
 from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
@@ -44,6 +45,7 @@ __all__ = ["NumberField", "count_solutions", "TXY", "TUY"]
 
 TXY = fmpq_mpoly_ctx.get(("t", "x", "y"), "lex")
 TUY = fmpq_mpoly_ctx.get(("t", "u", "y"), "lex")
+_TU = fmpq_mpoly_ctx.get(("t", "u"), "lex")
 SHEARS = (fmpq(1, 3), fmpq(-2, 5), fmpq(3, 7), fmpq(-5, 11), fmpq(7, 13), fmpq(2), fmpq(-3), fmpq(11, 17))
 #: Precision of the first isolation of a polynomial's roots over K (then refined by the policy).
 ISOLATION_PREC = 2 * BASE_PREC
@@ -175,8 +177,8 @@ def _balls(K, f, prec):
 def _isolate(K, f, prec=ISOLATION_PREC, tol=False):
     """(isolating balls of the roots of the squarefree f in K[u], certified by arb; the precision used).
 
-    Starts at ``prec`` and raises it by the policy until arb certifies one ball per root; with
-    ``tol`` the balls are also refined to a radius of about 2^(-prec/2).
+    Over Q the exact layer isolates; otherwise arb's ``roots()`` at ``prec`` (with ``tol`` refined to
+    a radius of about 2^(-prec/2)) and, where it cannot certify, :func:`_isolate_by_norm`.
     """
     prec = check_precision(prec, "isolating the roots of a polynomial over a number field")
     if K.is_rational:                  # exact rational coefficients: the exact layer's isolation, which
@@ -185,13 +187,41 @@ def _isolate(K, f, prec=ISOLATION_PREC, tol=False):
             den = lcm(den, int(c[0].q)) if c != 0 else den
         ints = fmpz_poly([int(c[0] * den) if c != 0 else 0 for c in f])
         return list(isolate(ints, prec)), prec
-    while True:
+    for _ in range(3):                 # arb first, while it is cheap: it certifies ordinary roots at once
         try:
             with precision(prec):
                 return _balls(K, f, prec).roots(tol=arb(2) ** (-(prec // 2)) if tol else None,
                                                 maxprec=4 * prec), prec
-        except ValueError:             # arb could not certify the isolation at this precision
+        except ValueError:
             prec = next_precision(prec, "isolating the roots of a polynomial over a number field")
+    return _isolate_by_norm(K, f, prec)      # e.g. a tight cluster: roots() gains only ~32 bits of it per doubling
+
+
+def _isolate_by_norm(K, f, prec):
+    """:func:`_isolate` through the norm N = Res_t(m, f) in Q[u]: its roots, isolated by the exact layer
+    (tight clusters included), hold f's; balls of f(t0, z) that exclude 0 drop the others."""
+    candidates = _norm_roots(tuple(K.m.coeffs()), tuple(tuple(c.coeffs()) for c in f))
+    n = len(f) - 1
+    while True:
+        values = [_eval_ball(K, f, z.ball(prec), prec) for z in candidates]
+        candidates = [z for z, v in zip(candidates, values) if v.real.contains(0) and v.imag.contains(0)]
+        if len(candidates) < n:
+            raise InternalError("lost a root of a polynomial over a number field among the roots of its norm")
+        if len(candidates) == n:       # the n roots of f (f is squarefree: n distinct roots, all among N's)
+            return [z.ball(prec) for z in candidates], prec
+        prec = next_precision(prec, "isolating the roots of a polynomial over a number field")
+
+
+@lru_cache(maxsize=256)
+def _norm_roots(m: tuple, f: tuple) -> list:
+    """The distinct roots (AlgebraicNumber) of Res_t(m(t), f(t, u)) in Q[u], the product of f's conjugates."""
+    M = _TU.from_dict({(i, 0): c for i, c in enumerate(m) if c != 0})
+    F = _TU.from_dict({(i, j): c for j, row in enumerate(f) for i, c in enumerate(row) if c != 0})
+    N = M.resultant(F, "t")
+    dense = [fmpq(0)] * (N.degrees()[1] + 1) if N != 0 else []
+    for (_, j), c in N.to_dict().items():
+        dense[j] = c
+    return roots_of(fmpq_poly(dense))
 
 
 def _is_real(i, roots, prec) -> bool | None:

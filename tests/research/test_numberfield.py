@@ -29,10 +29,11 @@ def test_signs_closer_than_two_to_the_fourteen_bits_are_decided():
         _sqrt2_field().sign(fmpq_poly([-q, 1]))
 
 
-@pytest.mark.parametrize("n", [20, 60])
+@pytest.mark.parametrize("n", [20, 60, 300])
 def test_close_real_solutions_are_told_apart(n):
     # x = sqrt(2) and x = q within 10^-n: the mirror of a root's ball was taken at 53 bits, so it always met
-    # the other root and "could not decide whether a root is real" came at the cap
+    # the other root and "could not decide whether a root is real" came at the cap; at 10^-300 arb's roots()
+    # cannot certify the cluster at any practical precision, and the roots of the norm over Q decide
     t, x, y = TXY.gens()
     q = _below_sqrt2(n)
     got = count_solutions(_sqrt2_field(), (x - t) * (x - q), y - x, x)
