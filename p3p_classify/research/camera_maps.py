@@ -31,11 +31,12 @@ from numbers import Integral
 
 from flint import arb, fmpq, fmpq_poly
 
-from p3p_classify.errors import GeometryError, InputError, PrecisionError
+from p3p_classify.errors import GeometryError, InputError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.exact.quartic import certified_real_roots
 from p3p_classify.exact.rationals import to_rational
+from p3p_classify.table.formulas import camera_es, camera_es_in_eta, side_parameters
 
 __all__ = ["camera_map", "CameraMap", "parse_plane", "world_triangle", "rational_plane", "MAX_CELLS"]
 
@@ -173,8 +174,7 @@ def _plane_coordinates(P, origin, e1, e2):
 
 def _cell_context(points):
     A, B, C = points
-    c2 = la.norm2(la.sub(B, A))
-    return A, B, C, la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
+    return (A, B, C, *side_parameters(A, B, C))
 
 
 def count_cell(points, O, circle) -> tuple:
@@ -194,10 +194,7 @@ def count_cell(points, O, circle) -> tuple:
         fast = _fast_count(a, b, dA, dB, dC, gAB, gBC, gAC)
         if fast is not None:
             return fast, "certified"
-    try:
-        counts = _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC)
-    except PrecisionError:
-        return None, "border"
+    counts = _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC)    # exact: a PrecisionError only past a caller's cap
     if counts["curve"]:                     # a curve of solutions with physical points
         return None, "curve"
     if counts["curves"]:                    # only outside the physical region: the count stays finite
@@ -208,10 +205,8 @@ def count_cell(points, O, circle) -> tuple:
 
 def _coefficients(a, b, dA, dB, dC, gAB, gBC, gAC):
     """(alpha2, alpha1, alpha0), (beta2, beta1, beta0) in Q[xi]: the rescaled p1, p2 as quadratics in eta."""
-    X = fmpq_poly([0, 1])
-    al = (fmpq_poly([(1 - a) * dB]), 2 * a * gAB * X - 2 * gBC, fmpq_poly([dC]) - a * dA * X * X)
-    be = (fmpq_poly([-b * dB]), 2 * b * gAB * X, (1 - b) * dA * X * X - 2 * gAC * X + dC)
-    return al, be
+    zero = fmpq_poly([0])
+    return tuple(tuple(c + zero for c in p) for p in camera_es_in_eta(a, b, dA, dB, dC, gAB, gBC, gAC, fmpq_poly([0, 1])))
 
 
 def _fast_count(a, b, dA, dB, dC, gAB, gBC, gAC):
@@ -258,9 +253,7 @@ def _exact_count(a, b, dA, dB, dC, gAB, gBC, gAC) -> dict:
     from p3p_classify.research.curves import solution_counts
     from p3p_classify.research.numberfield import TXY, NumberField
     _, x, y = TXY.gens()
-    P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
-    P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
-    V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
+    P1, P2, V = camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, x, y)
     return solution_counts(NumberField.rational(0), P1, P2, V, ("xi", "eta"))
 
 
