@@ -70,10 +70,11 @@ class Interrupted(KeyboardInterrupt):
 
 def add_scheduler_argument(parser) -> None:
     """Add ``--scheduler ADDRESS`` (a dask.distributed scheduler, or ``local:K``) to an argparse parser."""
+    has_workers = any("--workers" in action.option_strings for action in parser._actions)
     parser.add_argument("--scheduler", metavar="ADDRESS", default=None,
                         help="run on a dask.distributed cluster: the scheduler's address (tcp://host:8786), or "
                              "local:K for a LocalCluster of K processes (needs the dask extra); the output is "
-                             "the same bytes as a local run; --workers is then not used")
+                             "the same bytes as a local run" + ("; --workers is then not used" if has_workers else ""))
 
 
 def add_stream_arguments(parser) -> None:
