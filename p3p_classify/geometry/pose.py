@@ -50,6 +50,7 @@ def _decimal(value, digits: int) -> str:
 
 def _tight(values, digits: int) -> bool:
     """Are all balls tight enough for ``digits`` correct significant digits (or exact)?"""
+    need, tiny = accuracy_bits(digits), None
     for v in values:
         if isinstance(v, fmpq):
             continue
@@ -57,9 +58,10 @@ def _tight(values, digits: int) -> bool:
             return False
         # the shared rule for printing a midpoint (accuracy_bits), or, for a value near 0, an absolute
         # radius below 10^-(digits+3) (what _decimal prints as 0E-(digits+3))
-        if v.rel_accuracy_bits() < accuracy_bits(digits) and \
-                not v.rad() < arb(2) ** -bits_for_digits(digits + 3):
-            return False
+        if v.rel_accuracy_bits() < need:
+            tiny = tiny if tiny is not None else arb(2) ** -bits_for_digits(digits + 3)
+            if not v.rad() < tiny:
+                return False
     return True
 
 
@@ -136,55 +138,147 @@ def rodrigues(R):
     return axis / np.linalg.norm(axis) * angle
 
 
-def _exact_points(s: Scene, pt):
+class _Frame:
+    """What every pose of one scene shares, computed once per scene (and per precision for balls).
+
+    The inverse of the world triangle frame [B-A, C-A, (B-A)x(C-A)] (exact), the scaled unit
+    bearings of :meth:`Scene.scaled_units` and sqrt(N) when rational, and, per working precision,
+    the unit bearings and the frame's entries as balls: the very balls the pose's products would
+    convert them to (an fmpq times an arb is rounded to the working precision first), so a pose
+    computed through a frame is bit for bit the pose computed without one.
+    """
+
+    __slots__ = ("scene", "Mw", "c2", "_scaled", "_root_N", "_balls")
+
+    def __init__(self, s: Scene):
+        self.scene = s
+        A, B, C = s.world[:3]
+        eb, ec = la.sub(B, A), la.sub(C, A)
+        self.c2 = la.norm2(eb)          # c'^2 = |AB|^2 (Scene.c2)
+        self.Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
+        self._scaled = self._root_N = _UNSET
+        self._balls = {}
+
+    def scaled_units(self):
+        if self._scaled is _UNSET:
+            self._scaled = self.scene.scaled_units()
+        return self._scaled
+
+    def root_N(self):
+        """sqrt(N) (N of :meth:`scaled_units`) when rational, else None."""
+        if self._root_N is _UNSET:
+            self._root_N = rational_sqrt(self.scaled_units()[1])
+        return self._root_N
+
+    def balls(self, prec: int):
+        """(unit bearings A, B, C, Mw, A, D) with every entry an arb at ``prec`` (call within precision(prec))."""
+        got = self._balls.get(prec)
+        if got is None:
+            s = self.scene
+            vec = lambda v: (arb(v[0]), arb(v[1]), arb(v[2]))               # noqa: E731 - an arb stays itself
+            units = tuple(vec(s.unit_bearing(i, prec)) for i in range(3))
+            got = (units, tuple(vec(row) for row in self.Mw), vec(s.world[0]),
+                   vec(s.world[3]) if s.has_fourth_point else None)
+            self._balls[prec] = got
+        return got
+
+
+_UNSET = object()
+
+
+def _exact_points(s: Scene, pt, frame: _Frame | None = None):
     """The camera points P_A, P_B, P_C as fmpq vectors when they are rational, else None.
 
     With u_i = u'_i / sqrt(N) (:meth:`Scene.scaled_units`; N = 1 for rational unit bearings)
     P = Z' (x u'_A, y u'_B, u'_C) with Z' = Z / sqrt(N), Z'^2 = c'^2 / (N v): rational when x, y
     and Z' are.  So poses are exact for rational depths, and also for bearings such as
     (1, 0, 1), (0, 1, 1), (1, 1, 4) with irrational depths but rational camera points.
+    Returns (points, (Z' x, Z' y, Z')): the scales of the scaled units.
     """
-    x, y = pt.x.rational, pt.y.rational
-    if x is None or y is None:
+    x = pt.x.rational
+    if x is None:           # before y: y's exact form (an image in Q(x)) costs more than the whole pose
         return None
-    scaled = s.scaled_units()
+    y_rational = getattr(pt, "y_rational", None)    # a CertifiedPoint: no AlgebraicNumber needed
+    y = y_rational() if y_rational is not None else pt.y.rational
+    if y is None:
+        return None
+    scaled = frame.scaled_units() if frame is not None else s.scaled_units()
     if scaled is None:
         return None
     units, N = scaled
-    r = s.params[2]
-    z = rational_sqrt(s.c2 / (N * v_value(x, y, r)))
-    return None if z is None else tuple(la.scale(z * w, u) for w, u in zip((x, y, 1), units))
+    z = rational_sqrt((frame.c2 if frame is not None else s.c2) / (N * v_value(x, y, s.params[2])))
+    if z is None:
+        return None
+    ws = (z * x, z * y, z)
+    return tuple(la.scale(w, u) for w, u in zip(ws, units)), ws
 
 
-def _pose_at(s: Scene, pt, prec: int, points=None) -> Pose:
-    """The pose of the solution pt: exact if its camera points are rational, else balls at ``prec``."""
-    points = points if points is not None else _exact_points(s, pt)
+def _pose_at(s: Scene, pt, prec: int, points=None, frame: _Frame | None = None) -> Pose:
+    """The pose of the solution pt: exact if its camera points are rational, else balls at ``prec``.
+
+    ``points``: what :func:`_exact_points` returned, when known; ``frame``: the scene's shared
+    quantities (:class:`_Frame`), when known.
+    """
+    frame = frame if frame is not None else _Frame(s)
+    points = points if points is not None else _exact_points(s, pt, frame)
     if points is not None:
-        return _pose(s, pt, None, prec, points)
-    return _pose(s, pt, _ball_depths(s, pt, prec), prec)
+        return _exact_pose(s, pt, prec, frame, *points)
+    return _ball_pose(s, pt, _ball_depths(s, pt, prec, frame.c2), prec, frame)
 
 
-def _pose(s: Scene, pt, depths, prec: int, points=None) -> Pose:
+def _frame_pose(P, Mw, A, D=None):
+    """R = [P_B-P_A, P_C-P_A, their cross] Mw, t = P_A - R A (and R D + t when D is given).
+
+    Straight-line arithmetic over fmpq or arb: the operations, and their order, of
+    ``la.matmul(la.columns(cb, cc, la.cross(cb, cc)), Mw)`` and ``la.sub(P_A, la.matvec(R, A))``,
+    so balls come out bit for bit the same, without the generic helpers' per-entry overhead
+    (this runs for every pose of every line of a batch).
+    """
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = P
+    u0, u1, u2 = b0 - a0, b1 - a1, b2 - a2
+    v0, v1, v2 = c0 - a0, c1 - a1, c2 - a2
+    n0, n1, n2 = u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = Mw
+    r00, r01, r02 = u0 * m00 + v0 * m10 + n0 * m20, u0 * m01 + v0 * m11 + n0 * m21, u0 * m02 + v0 * m12 + n0 * m22
+    r10, r11, r12 = u1 * m00 + v1 * m10 + n1 * m20, u1 * m01 + v1 * m11 + n1 * m21, u1 * m02 + v1 * m12 + n1 * m22
+    r20, r21, r22 = u2 * m00 + v2 * m10 + n2 * m20, u2 * m01 + v2 * m11 + n2 * m21, u2 * m02 + v2 * m12 + n2 * m22
+    x, y, z = A
+    t = (a0 - (r00 * x + r01 * y + r02 * z), a1 - (r10 * x + r11 * y + r12 * z), a2 - (r20 * x + r21 * y + r22 * z))
+    R = ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22))
+    if D is None:
+        return R, t, None
+    x, y, z = D
+    return R, t, (r00 * x + r01 * y + r02 * z + t[0], r10 * x + r11 * y + r12 * z + t[1],
+                  r20 * x + r21 * y + r22 * z + t[2])
+
+
+def _exact_pose(s: Scene, pt, prec: int, frame: _Frame, P, ws) -> Pose:
+    """The pose of rational camera points P = ws_i u'_i: R and t rational (depths too when sqrt N is)."""
+    R, t, PD = _frame_pose(P, frame.Mw, s.world[0], s.world[3] if s.has_fourth_point else None)
+    root = frame.root_N()
     with precision(prec):
-        if points is None:
-            units = [s.unit_bearing(i, prec) for i in range(3)]
-            P = [la.scale(d, u) for d, u in zip(depths, units)]
+        if root is not None:            # |P_i| = |ws_i| sqrt(N), since |u'_i|^2 = N
+            depths = tuple(abs(w) * root for w in ws)
         else:
-            P = list(points)
             depths = tuple(_norm(v) for v in P)
-        A, B, C = s.world[:3]
-        eb, ec = la.sub(B, A), la.sub(C, A)
-        Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
-        cb, cc = la.sub(P[1], P[0]), la.sub(P[2], P[0])
-        R = la.matmul(la.columns(cb, cc, la.cross(cb, cc)), Mw)
-        t = la.sub(P[0], la.matvec(R, A))
-        exact = all(isinstance(v, fmpq) for row in R for v in row) and all(isinstance(v, fmpq) for v in t)
-        depths, cams = tuple(depths), tuple(P)
-        if s.has_fourth_point:
-            PD = la.add(la.matvec(R, s.world[3]), t)
+        cams = tuple(P)
+        if PD is not None:
             cams += (PD,)
             depths += (_norm(PD),)
-    return Pose(R, t, depths, cams, exact, pt, pt.multiplicity)
+    return Pose(R, t, depths, cams, True, pt, pt.multiplicity)
+
+
+def _ball_pose(s: Scene, pt, depths, prec: int, frame: _Frame) -> Pose:
+    """The pose from ball depths: P_i = depth_i u_i, every entry a ball at ``prec``."""
+    with precision(prec):
+        units, Mw, A, D = frame.balls(prec)
+        P = tuple((d * u0, d * u1, d * u2) for d, (u0, u1, u2) in zip(depths, units))
+        R, t, PD = _frame_pose(P, Mw, A, D)
+        depths = tuple(depths)
+        if PD is not None:
+            P += (PD,)
+            depths += (_norm(PD),)
+    return Pose(R, t, depths, P, False, pt, pt.multiplicity)
 
 
 def _norm(v):
@@ -197,11 +291,11 @@ def _norm(v):
     return n2.nonnegative_part().sqrt()
 
 
-def _ball_depths(s: Scene, pt, prec: int):
+def _ball_depths(s: Scene, pt, prec: int, c2=None):
     xb, yb = pt.balls(prec)
     with precision(prec):
         x, y, r = xb.real, yb.real, arb(s.params[2])
-        z = (arb(s.c2) / v_value(x, y, r)).sqrt()
+        z = (arb(s.c2 if c2 is None else c2) / v_value(x, y, r)).sqrt()
         return (x * z, y * z, z)
 
 
@@ -212,12 +306,14 @@ def poses_from(s: Scene, result: SolveResult, digits: int = 30) -> list[Pose]:
     by |OB| even when |OA| is irrational.
     """
     out = []
+    frame = _Frame(s) if result.solutions else None
     for pt in result.solutions:
-        points = _exact_points(s, pt)
+        points = _exact_points(s, pt, frame)
         prec = check_precision(working_precision(digits, margin=64), f"a pose with {digits} correct digits")
         while True:
-            pose = _pose_at(s, pt, prec, points)
-            values = [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
+            pose = _pose_at(s, pt, prec, points, frame)
+            # an exact pose has rational R and t; its depths are balls when sqrt(N) is irrational
+            values = pose.depths if pose.exact else [v for row in pose.R for v in row] + list(pose.t) + list(pose.depths)
             if _tight(values, digits):
                 break
             prec = next_precision(prec, f"a pose with {digits} correct digits")

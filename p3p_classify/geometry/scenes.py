@@ -35,7 +35,7 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.errors import GeometryError, InputError
-from p3p_classify.exact.rationals import to_rational
+from p3p_classify.exact.rationals import MAX_DIGITS, to_rational
 from p3p_classify.table.polynomials import condition_value, full_polynomial
 from p3p_classify.table.formulas import side_parameters
 
@@ -44,6 +44,7 @@ __all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo
 
 DEFAULT_ANGLE_TOL = fmpq(1, 10**30)   # radians, for rationalised bearings
 NAMES = "ABCD"
+_PAIRS = ((1, 2), (0, 2), (0, 1))       # the bearings of p, q, r: 2 cos BOC, 2 cos AOC, 2 cos AOB
 
 
 def rational_sqrt(value: fmpq):
@@ -70,15 +71,15 @@ def unit_from_stereo(s: fmpq, t: fmpq, pole: int = -1):
 
 def _rows(value, what: str, width: int, counts) -> list[tuple]:
     """Validate a list / array of rows of ``width`` exact numbers, ``counts`` rows allowed."""
-    expected = f"{what}: expected {' or '.join(map(str, counts))} rows of {width} coordinates"
+    expected = lambda: f"{what}: expected {' or '.join(map(str, counts))} rows of {width} coordinates"  # noqa: E731
     if isinstance(value, (str, bytes)) or getattr(value, "ndim", 1) == 0:
-        raise GeometryError(f"{expected}, got {_describe(value)}")
+        raise GeometryError(f"{expected()}, got {_describe(value)}")
     try:
         value = list(value)
     except TypeError:
-        raise GeometryError(f"{expected}, got {_describe(value)}") from None
+        raise GeometryError(f"{expected()}, got {_describe(value)}") from None
     if len(value) not in counts:
-        raise GeometryError(f"{expected}, got {len(value)} rows")
+        raise GeometryError(f"{expected()}, got {len(value)} rows")
     rows = []
     for i, row in enumerate(value):
         if isinstance(row, (str, bytes)) or getattr(row, "ndim", 1) == 0:
@@ -93,8 +94,14 @@ def _rows(value, what: str, width: int, counts) -> list[tuple]:
     for i, row in enumerate(rows):
         if len(row) != width:
             raise GeometryError(f"{what}[{i}]: expected {width} coordinates, got {len(row)}")
-        out.append(tuple(_number(v, f"{what}[{i}][{j}]") for j, v in enumerate(row)))
+        # an fmpq well within to_rational's size limit is taken as it is (the batch's case: no check, no message)
+        out.append(tuple(v if type(v) is fmpq and v.height_bits() <= _SMALL_HEIGHT else _number(v, f"{what}[{i}][{j}]")
+                         for j, v in enumerate(row)))
     return out
+
+
+#: an fmpq of at most this height (bits) is within to_rational's size limit: 2^_SMALL_HEIGHT <= 10^MAX_DIGITS
+_SMALL_HEIGHT = (10 ** MAX_DIGITS).bit_length() - 1
 
 
 def _number(value, where: str) -> fmpq:
@@ -359,7 +366,7 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
     skips the exact strata of rationalised input (``strata_lost`` is then None): a bulk
     caller that does not read them saves the exact evaluation of every condition.
     """
-    tol = to_rational(angle_tol, "angle_tol")
+    tol = angle_tol if angle_tol is DEFAULT_ANGLE_TOL else to_rational(angle_tol, "angle_tol")
     if not 0 < tol < 1:
         raise GeometryError(f"angle_tol must lie strictly between 0 and 1 radian, got {tol}")
     W = _rows(world, "world", 3, (3, 4))
@@ -379,17 +386,18 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
         if f == (0, 0, 0):
             raise GeometryError(f"bearing of {NAMES[i]} is the zero vector")
     flags = []
-    for i in range(3):
-        for j in range(i):
-            if la.cross(F[i], F[j]) == (0, 0, 0):
-                side = "the same ray" if la.dot(F[i], F[j]) > 0 else "opposite rays"
-                flags.append(f"bearings of {NAMES[j]} and {NAMES[i]} are parallel ({side}): "
-                             "the camera is on the line through them")
-    used = list(F)
     N = [la.norm2(f) for f in F]
-    products_square = all(rational_sqrt(N[i] * N[j]) is not None for i, j in ((0, 1), (0, 2), (1, 2)))
+    dots = [la.dot(F[i], F[j]) for i, j in _PAIRS]
+    for i, j, k in ((1, 0, 2), (2, 0, 1), (2, 1, 0)):
+        # |f_i x f_j|^2 = N_i N_j - (f_i . f_j)^2: the bearings are parallel exactly when it is 0
+        if dots[k] * dots[k] == N[i] * N[j]:
+            side = "the same ray" if dots[k] > 0 else "opposite rays"
+            flags.append(f"bearings of {NAMES[j]} and {NAMES[i]} are parallel ({side}): "
+                         "the camera is on the line through them")
+    used = list(F)
+    roots = [rational_sqrt(N[i] * N[j]) for i, j in _PAIRS]
     rationalised = None
-    if not products_square:
+    if any(root is None for root in roots):
         bound, which = fmpq(0), []
         for i in range(3):
             if rational_sqrt(N[i]) is None:
@@ -398,13 +406,15 @@ def scene(world, bearings=None, *, pixels=None, K=None, angle_tol=DEFAULT_ANGLE_
                 bound = max(bound, err)
                 which.append(NAMES[i])
         # after this every |f_i| of A, B, C is rational, so the cosines are rational
-        products = tuple(2 * la.dot(F[i], F[j]) for i, j in ((1, 2), (0, 2), (0, 1)))
+        products = tuple(2 * d for d in dots)
         rationalised = {"bearings": which, "max_angle_rad": bound,
                         "_products": products, "_norms": [la.norm2(f) for f in F[:3]],
                         "reason": "the cosines of the input bearings are irrational; these bearings were "
                                   "replaced by rational unit bearings within max_angle_rad, and the "
                                   "rationalised scene is solved exactly"}
-    p, q, r = (2 * la.dot(used[i], used[j]) / rational_sqrt(N[i] * N[j]) for i, j in ((1, 2), (0, 2), (0, 1)))
+        dots = [la.dot(used[i], used[j]) for i, j in _PAIRS]
+        roots = [rational_sqrt(N[i] * N[j]) for i, j in _PAIRS]
+    p, q, r = (2 * d / root for d, root in zip(dots, roots))
     params = (p, q, r, *side_parameters(*W[:3]))
     if rationalised is not None and not compare_strata:
         for key in ("_products", "_norms"):
