@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass, field
 from functools import cmp_to_key
 
-from flint import acb, arb, fmpq, fmpq_poly
+from flint import acb, arb, fmpq, fmpq_mat, fmpq_poly
 
 from p3p_classify.errors import InternalError
 from p3p_classify.exact import linalg as la
@@ -84,8 +84,10 @@ class Pose:
 
         ``rationals``: exact entries as exact rationals "n/d" instead (``pose-batch --exact``, datasets).
         """
-        text = (lambda v: str(v) if isinstance(v, fmpq) else _decimal(v, digits)) if rationals else \
-            (lambda v: _decimal(v, digits))
+        def text(v):
+            if isinstance(v, fmpq):
+                return str(v) if rationals else rational_digits(v, digits)
+            return _decimal(v, digits)
         return {"R": [[text(v) for v in row] for row in self.R],
                 "t": [text(v) for v in self.t],
                 "depths": [text(v) for v in self.depths[:3]],
@@ -138,6 +140,9 @@ def rodrigues(R):
     return axis / np.linalg.norm(axis) * angle
 
 
+_UNSET = object()        # not computed yet (None is a value: no rational camera points)
+
+
 class _Frame:
     """What every pose of one scene shares, computed once per scene (and per precision for balls).
 
@@ -148,16 +153,27 @@ class _Frame:
     computed through a frame is bit for bit the pose computed without one.
     """
 
-    __slots__ = ("scene", "Mw", "c2", "_scaled", "_root_N", "_balls")
+    __slots__ = ("scene", "Mw", "c2", "_AD", "_scaled", "_root_N", "_balls")
 
     def __init__(self, s: Scene):
         self.scene = s
         A, B, C = s.world[:3]
         eb, ec = la.sub(B, A), la.sub(C, A)
+        n = la.cross(eb, ec)
         self.c2 = la.norm2(eb)          # c'^2 = |AB|^2 (Scene.c2)
-        self.Mw = la.inverse(la.columns(eb, ec, la.cross(eb, ec)))
-        self._scaled = self._root_N = _UNSET
+        # an exact rational matrix in flint: one C call instead of dozens of fmpq operations
+        self.Mw = fmpq_mat(3, 3, [eb[0], ec[0], n[0], eb[1], ec[1], n[1], eb[2], ec[2], n[2]]).inv()
+        self._AD = self._scaled = self._root_N = _UNSET
         self._balls = {}
+
+    def AD(self):
+        """The columns A (and D - A): R A gives t = P_A - R A, R (D - A) gives R D + t = R (D - A) + P_A."""
+        if self._AD is _UNSET:
+            s = self.scene
+            A = s.world[0]
+            cols = (A, la.sub(s.world[3], A)) if s.has_fourth_point else (A,)
+            self._AD = fmpq_mat(3, len(cols), [c[i] for i in range(3) for c in cols])
+        return self._AD
 
     def scaled_units(self):
         if self._scaled is _UNSET:
@@ -177,13 +193,12 @@ class _Frame:
             s = self.scene
             vec = lambda v: (arb(v[0]), arb(v[1]), arb(v[2]))               # noqa: E731 - an arb stays itself
             units = tuple(vec(s.unit_bearing(i, prec)) for i in range(3))
-            got = (units, tuple(vec(row) for row in self.Mw), vec(s.world[0]),
+            e = self.Mw.entries()
+            got = (units, (vec(e[0:3]), vec(e[3:6]), vec(e[6:9])), vec(s.world[0]),
                    vec(s.world[3]) if s.has_fourth_point else None)
             self._balls[prec] = got
         return got
 
-
-_UNSET = object()
 
 
 def _exact_points(s: Scene, pt, frame: _Frame | None = None):
@@ -213,14 +228,14 @@ def _exact_points(s: Scene, pt, frame: _Frame | None = None):
     return tuple(la.scale(w, u) for w, u in zip(ws, units)), ws
 
 
-def _pose_at(s: Scene, pt, prec: int, points=None, frame: _Frame | None = None) -> Pose:
+def _pose_at(s: Scene, pt, prec: int, points=_UNSET, frame: _Frame | None = None) -> Pose:
     """The pose of the solution pt: exact if its camera points are rational, else balls at ``prec``.
 
-    ``points``: what :func:`_exact_points` returned, when known; ``frame``: the scene's shared
+    ``points``: what :func:`_exact_points` returned (None too), when known; ``frame``: the scene's shared
     quantities (:class:`_Frame`), when known.
     """
     frame = frame if frame is not None else _Frame(s)
-    points = points if points is not None else _exact_points(s, pt, frame)
+    points = _exact_points(s, pt, frame) if points is _UNSET else points
     if points is not None:
         return _exact_pose(s, pt, prec, frame, *points)
     return _ball_pose(s, pt, _ball_depths(s, pt, prec, frame.c2), prec, frame)
@@ -254,7 +269,15 @@ def _frame_pose(P, Mw, A, D=None):
 
 def _exact_pose(s: Scene, pt, prec: int, frame: _Frame, P, ws) -> Pose:
     """The pose of rational camera points P = ws_i u'_i: R and t rational (depths too when sqrt N is)."""
-    R, t, PD = _frame_pose(P, frame.Mw, s.world[0], s.world[3] if s.has_fourth_point else None)
+    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = P
+    u0, u1, u2 = b0 - a0, b1 - a1, b2 - a2
+    v0, v1, v2 = c0 - a0, c1 - a1, c2 - a2
+    Rm = fmpq_mat(3, 3, [u0, v0, u1 * v2 - u2 * v1, u1, v1, u2 * v0 - u0 * v2, u2, v2, u0 * v1 - u1 * v0]) * frame.Mw
+    e, x = Rm.entries(), (Rm * frame.AD()).entries()
+    R = (tuple(e[0:3]), tuple(e[3:6]), tuple(e[6:9]))
+    k = len(x) // 3                      # 1 column (R A), or 2 (R A, R (D - A))
+    t = (a0 - x[0], a1 - x[k], a2 - x[2 * k])
+    PD = (x[1] + a0, x[3] + a1, x[5] + a2) if k == 2 else None
     root = frame.root_N()
     with precision(prec):
         if root is not None:            # |P_i| = |ws_i| sqrt(N), since |u'_i|^2 = N

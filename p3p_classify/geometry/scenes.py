@@ -53,13 +53,13 @@ def rational_sqrt(value: fmpq):
     >>> rational_sqrt(fmpq(9, 4)), rational_sqrt(fmpq(2))
     (3/2, None)
     """
-    value = fmpq(value)
+    if type(value) is not fmpq:
+        value = fmpq(value)
     if value < 0:
         return None
     num, den = value.p, value.q
-    rn, rd = num.isqrt(), den.isqrt()
-    if rn * rn == num and rd * rd == den:
-        return fmpq(rn, rd)
+    if num.is_square() and den.is_square():
+        return fmpq(num.isqrt(), den.isqrt())
     return None
 
 
@@ -181,10 +181,16 @@ class Scene:
         square class (always when ``exact``; N is a square for rational unit bearings).
         """
         N = self.norms2[0]
-        roots = [rational_sqrt(n / N) for n in self.norms2[:3]]
-        if any(r is None for r in roots):
-            return None
-        return [tuple(c / r for c in f) for f, r in zip(self.bearings[:3], roots)], N
+        units = []
+        for f, n in zip(self.bearings[:3], self.norms2[:3]):
+            if n == N:                          # the root is 1 (every unit bearing)
+                units.append(tuple(f))
+                continue
+            r = rational_sqrt(n / N)
+            if r is None:
+                return None
+            units.append(tuple(c / r for c in f))
+        return units, N
 
     def unit_bearing(self, i: int, prec: int):
         """Unit bearing i: exact tuple of fmpq when |f_i| is rational, else arb balls."""

@@ -94,3 +94,28 @@ def test_long_double_is_read_exactly():
     s = scene([[0, 0, 0], [1, 0, 0], [x, 1, 0]], [[0, 0, 1], [0, 3, 4], [3, 0, 4]])
     num, den = x.as_integer_ratio()
     assert s.world[2][0] == fmpq(num, den)
+
+
+def test_parallel_bearings_are_flagged_by_pair_and_side():
+    world = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    same = scene(world, [[0, 0, 1], [0, 0, 2], [0, 1, 1]]).flags
+    assert [f for f in same if "parallel" in f] == \
+        ["bearings of A and B are parallel (the same ray): the camera is on the line through them"]
+    opposite = scene(world, [[0, 1, 1], [1, 0, 1], [0, -2, -2]]).flags
+    assert [f for f in opposite if "parallel" in f] == \
+        ["bearings of A and C are parallel (opposite rays): the camera is on the line through them"]
+    both = scene(world, [[1, 2, 3], [2, 4, 6], [-1, -2, -3]]).flags
+    assert [f[:26] for f in both if "parallel" in f] == ["bearings of A and B are pa", "bearings of A and C are pa",
+                                                         "bearings of B and C are pa"]
+    assert not any("parallel" in f for f in scene(world, [[0, 0, 1], [0, 1, 1], [1, 0, 1]]).flags)
+
+
+def test_exact_coordinates_keep_the_size_limit():
+    # fmpq coordinates skip the text parser, but not the limit of to_rational (10^1000)
+    world = [[0, 0, 0], [1, 0, 0], [0, 1, 0]]
+    bearings = [[0, 0, 1], [0, 1, 1], [1, 0, 1]]
+    assert scene([[fmpq(10) ** 999, 0, 0], *world[1:]], bearings).world[0][0] == fmpq(10) ** 999
+    with pytest.raises(InputError, match=r"too many digits.*for world\[0\]\[0\]"):
+        scene([[fmpq(10) ** 1000, 0, 0], *world[1:]], bearings)
+    with pytest.raises(InputError, match=r"too many digits.*for bearings\[1\]\[2\]"):
+        scene(world, [[0, 0, 1], [0, 1, fmpq(1, 10 ** 1000)], [1, 0, 1]])
