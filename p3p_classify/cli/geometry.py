@@ -120,9 +120,14 @@ def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, bina
 def _exact_rows(value, key):
     """Rows of JSON values -> exact values, keeping those already exact (``--numbers binary`` made them fmpq)."""
     from flint import fmpq
-    one = lambda v, where: v if isinstance(v, fmpq) else exact_value(v, where, nested=True)  # noqa: E731
-    return [[one(c, f"{key}[{i}][{j}]") for j, c in enumerate(row)] if isinstance(row, list) else one(row, f"{key}[{i}]")
-            for i, row in enumerate(value)]
+    out = []
+    for i, row in enumerate(value):
+        if isinstance(row, list):
+            out.append([c if isinstance(c, fmpq) else exact_value(c, f"{key}[{i}][{j}]", nested=True)
+                        for j, c in enumerate(row)])
+        else:
+            out.append(row if isinstance(row, fmpq) else exact_value(row, f"{key}[{i}]", nested=True))
+    return out
 
 
 def pose_line(line: str, digits: int = 30, exact: bool = False, echo: bool = False, binary: bool = False) -> dict:
