@@ -200,15 +200,14 @@ class _Frame:
         return got
 
 
-
 def _exact_points(s: Scene, pt, frame: _Frame | None = None):
-    """The camera points P_A, P_B, P_C as fmpq vectors when they are rational, else None.
+    """(P, ws): the camera points P_A, P_B, P_C as fmpq vectors when they are rational, else None.
 
     With u_i = u'_i / sqrt(N) (:meth:`Scene.scaled_units`; N = 1 for rational unit bearings)
     P = Z' (x u'_A, y u'_B, u'_C) with Z' = Z / sqrt(N), Z'^2 = c'^2 / (N v): rational when x, y
     and Z' are.  So poses are exact for rational depths, and also for bearings such as
     (1, 0, 1), (0, 1, 1), (1, 1, 4) with irrational depths but rational camera points.
-    Returns (points, (Z' x, Z' y, Z')): the scales of the scaled units.
+    ws = (Z' x, Z' y, Z') are the scales of the scaled units: P_i = ws_i u'_i.
     """
     x = pt.x.rational
     if x is None:           # before y: y's exact form (an image in Q(x)) costs more than the whole pose
@@ -241,23 +240,32 @@ def _pose_at(s: Scene, pt, prec: int, points=_UNSET, frame: _Frame | None = None
     return _ball_pose(s, pt, _ball_depths(s, pt, prec, frame.c2), prec, frame)
 
 
-def _frame_pose(P, Mw, A, D=None):
-    """R = [P_B-P_A, P_C-P_A, their cross] Mw, t = P_A - R A (and R D + t when D is given).
+def _camera_frame(P):
+    """The camera triangle frame [P_B - P_A, P_C - P_A, their cross], its 9 entries row by row.
 
-    Straight-line arithmetic over fmpq or arb: the operations, and their order, of
-    ``la.matmul(la.columns(cb, cc, la.cross(cb, cc)), Mw)`` and ``la.sub(P_A, la.matvec(R, A))``,
-    so balls come out bit for bit the same, without the generic helpers' per-entry overhead
-    (this runs for every pose of every line of a batch).
+    The operations, in their order, of ``la.columns(cb, cc, la.cross(cb, cc))`` with
+    ``cb, cc = la.sub(P_B, P_A), la.sub(P_C, P_A)`` (so balls are bit for bit theirs).
     """
     (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = P
     u0, u1, u2 = b0 - a0, b1 - a1, b2 - a2
     v0, v1, v2 = c0 - a0, c1 - a1, c2 - a2
-    n0, n1, n2 = u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0
+    return u0, v0, u1 * v2 - u2 * v1, u1, v1, u2 * v0 - u0 * v2, u2, v2, u0 * v1 - u1 * v0
+
+
+def _ball_frame_pose(P, Mw, A, D=None):
+    """R = (camera frame) Mw, t = P_A - R A (and R D + t when D is given), for balls.
+
+    Straight-line arithmetic: the operations, and their order, of ``la.matmul(frame, Mw)``,
+    ``la.sub(P_A, la.matvec(R, A))`` and ``la.add(la.matvec(R, D), t)``, so the balls are bit for
+    bit those of the generic helpers (printed digits are a ball's midpoint), without their
+    per-entry overhead: this runs for every irrational pose of every line of a batch.
+    """
+    u0, v0, n0, u1, v1, n1, u2, v2, n2 = _camera_frame(P)
     (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = Mw
     r00, r01, r02 = u0 * m00 + v0 * m10 + n0 * m20, u0 * m01 + v0 * m11 + n0 * m21, u0 * m02 + v0 * m12 + n0 * m22
     r10, r11, r12 = u1 * m00 + v1 * m10 + n1 * m20, u1 * m01 + v1 * m11 + n1 * m21, u1 * m02 + v1 * m12 + n1 * m22
     r20, r21, r22 = u2 * m00 + v2 * m10 + n2 * m20, u2 * m01 + v2 * m11 + n2 * m21, u2 * m02 + v2 * m12 + n2 * m22
-    x, y, z = A
+    (a0, a1, a2), (x, y, z) = P[0], A
     t = (a0 - (r00 * x + r01 * y + r02 * z), a1 - (r10 * x + r11 * y + r12 * z), a2 - (r20 * x + r21 * y + r22 * z))
     R = ((r00, r01, r02), (r10, r11, r12), (r20, r21, r22))
     if D is None:
@@ -269,11 +277,10 @@ def _frame_pose(P, Mw, A, D=None):
 
 def _exact_pose(s: Scene, pt, prec: int, frame: _Frame, P, ws) -> Pose:
     """The pose of rational camera points P = ws_i u'_i: R and t rational (depths too when sqrt N is)."""
-    (a0, a1, a2), (b0, b1, b2), (c0, c1, c2) = P
-    u0, u1, u2 = b0 - a0, b1 - a1, b2 - a2
-    v0, v1, v2 = c0 - a0, c1 - a1, c2 - a2
-    Rm = fmpq_mat(3, 3, [u0, v0, u1 * v2 - u2 * v1, u1, v1, u2 * v0 - u0 * v2, u2, v2, u0 * v1 - u1 * v0]) * frame.Mw
+    # exact, so any order of operations gives the same R, t: flint's matrix products (C calls)
+    Rm = fmpq_mat(3, 3, list(_camera_frame(P))) * frame.Mw
     e, x = Rm.entries(), (Rm * frame.AD()).entries()
+    a0, a1, a2 = P[0]
     R = (tuple(e[0:3]), tuple(e[3:6]), tuple(e[6:9]))
     k = len(x) // 3                      # 1 column (R A), or 2 (R A, R (D - A))
     t = (a0 - x[0], a1 - x[k], a2 - x[2 * k])
@@ -296,7 +303,7 @@ def _ball_pose(s: Scene, pt, depths, prec: int, frame: _Frame) -> Pose:
     with precision(prec):
         units, Mw, A, D = frame.balls(prec)
         P = tuple((d * u0, d * u1, d * u2) for d, (u0, u1, u2) in zip(depths, units))
-        R, t, PD = _frame_pose(P, Mw, A, D)
+        R, t, PD = _ball_frame_pose(P, Mw, A, D)
         depths = tuple(depths)
         if PD is not None:
             P += (PD,)
