@@ -18,15 +18,16 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
+from p3p_classify.engine.specialise import in_y_at, univariate_at
 from p3p_classify.errors import InputError, InternalError
-from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
+from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
-from p3p_classify.table.polynomials import compiled, es_polynomials
+from p3p_classify.table.polynomials import es_polynomials
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials", "CertifiedPoint", "Curve"]
 
@@ -174,41 +175,69 @@ def _compare_points(u: Point, v: Point) -> int:
 _sort_key = cmp_to_key(_compare_points)
 
 
-def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
-    c0, c1, c2 = (c % phi for c in coeffs)
-    disc = (c1 * c1 - 4 * c2 * c0) % phi
-    inv2 = inverse_mod(2 * c2, phi)
-    if disc == 0:
-        return [Point(x, phi, y_of_x=(-c1 * inv2) % phi, sets=sets)]
-    # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
-    psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (c0, c1, c2)))]
+class _QuadraticFibre:
+    """The solutions above the roots of one irreducible phi of a set whose y-polynomial is quadratic:
+    c2 y^2 + c1 y + c0 over Q(x) = Q[x]/phi (what does not depend on the root is computed once)."""
 
-    def candidate(sign):
-        def enclosure(prec):
-            with precision(prec):
-                xb = x.ball(prec)
-                d = eval_q(disc, xb)
-                s = d.sqrt() if not d.real < 0 else (-d).sqrt() * acb(0, 1)
-                return (-eval_q(c1, xb) + sign * s) / (2 * eval_q(c2, xb))
-        return enclosure
+    def __init__(self, phi: fmpq_poly, coeffs):
+        self.phi = phi
+        c0, c1, c2 = (c % phi for c in coeffs)
+        self.c0, self.c1, self.c2 = c0, c1, c2
+        self.disc = (c1 * c1 - 4 * c2 * c0) % phi
+        self._double = None
+        self._psi_factors = None
+        if self.disc == 0:
+            self._double = (-c1 * inverse_mod(2 * c2, phi)) % phi
 
-    out = []
-    for sign in (1, -1):
-        y = select_root(psi_factors, candidate(sign))
-        out.append(Point(x, phi, quadratic=(c2, c1, c0), y=y, sets=sets))
-    return out
+    def roots(self, x, sets) -> list[Point]:
+        phi = self.phi
+        if self._double is not None:
+            return [Point(x, phi, y_of_x=self._double, sets=sets)]
+        if self._psi_factors is None:
+            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
+            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
+        c1, c2, disc = self.c1, self.c2, self.disc
+
+        def candidate(sign):
+            def enclosure(prec):
+                with precision(prec):
+                    xb = x.ball(prec)
+                    d = eval_q(disc, xb)
+                    s = d.sqrt() if not d.real < 0 else (-d).sqrt() * acb(0, 1)
+                    return (-eval_q(c1, xb) + sign * s) / (2 * eval_q(c2, xb))
+            return enclosure
+
+        return [Point(x, phi, quadratic=(c2, c1, self.c0), y=select_root(self._psi_factors, candidate(sign)), sets=sets)
+                for sign in (1, -1)]
 
 
 _XY_RES = fmpq_mpoly_ctx.get(("x", "Y"), "lex")
 
 
 def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
-    x, Y = _XY_RES.gens()
-    def lift(poly):
-        return sum((c * x ** i for i, c in enumerate(poly.coeffs()) if c != 0), _XY_RES.from_dict({}))
-    g = sum((lift(c) * Y ** j for j, c in enumerate(coeffs)), _XY_RES.from_dict({}))
-    res = lift(phi).resultant(g, "x")
-    dense = [fmpq(0)] * (res.degrees()[1] + 1)
+    """Res_x(phi(x), c2 Y^2 + c1 Y + c0) up to a nonzero constant factor (c_i reduced mod phi).
+
+    Only its roots matter (y is a root).  With phi of degree 1 or 2 it is the norm from Q(x) = Q[x]/phi of the
+    quadratic, written out: G(x0, Y) for phi = x - x0; g0^2 - s g0 g1 + t g1^2 for phi = x^2 + s x + t and
+    G = g1(Y) x + g0(Y).  Otherwise flint's bivariate resultant.
+    """
+    deg = phi.degree()
+    if deg == 1:
+        return fmpq_poly([c[0] for c in coeffs])
+    if deg == 2:
+        lc = phi[2]
+        s, t = phi[1] / lc, phi[0] / lc
+        g0, g1 = fmpq_poly([c[0] for c in coeffs]), fmpq_poly([c[1] for c in coeffs])
+        return g0 * g0 - s * g0 * g1 + t * g1 * g1
+    zero = fmpq(0)
+    rows = {}
+    for j, c in enumerate(coeffs):
+        for i, v in enumerate(c.coeffs()):
+            if v != zero:
+                rows[(i, j)] = v
+    g = _XY_RES.from_dict(rows)
+    res = _XY_RES.from_dict({(i, 0): v for i, v in enumerate(phi.coeffs()) if v != zero}).resultant(g, "x")
+    dense = [zero] * (res.degrees()[1] + 1)
     for (_, j), v in res.to_dict().items():
         dense[j] = v
     return fmpq_poly(dense)
@@ -219,20 +248,19 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
-    f = compiled(fx).specialise_univariate(params)
+    f = univariate_at(fx, params)
     if f == 0:
         return [], True
     if f.degree() <= 0:
         return [], False
     points = []
     curve = False
-    g = compiled(gy).specialise_in_y(params) if gy != FREE else None
+    g = in_y_at(gy, params) if gy != FREE else None
     for factor, _ in factor_over_q(f):
-        phi = fmpq_poly(factor)
-        xs = roots_of(factor)
         if g is None:
             curve = True
             continue
+        phi = fmpq_poly(factor)
         d = len(g) - 1          # y-degree of the set's polynomial on this stratum
         init = g[d] % phi
         if init == 0:
@@ -241,13 +269,15 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
             continue           # the initial vanishes: these roots belong to other sets
         if d == 0:
             continue
-        for x in xs:
-            if d == 1:
-                points.append(Point(x, phi, y_of_x=(-g[0] * inverse_mod(g[1] % phi, phi)) % phi, sets=[ts.name]))
-            elif d == 2:
-                points.extend(_quadratic_roots(phi, g, x, [ts.name]))
-            else:
-                raise InternalError(f"{ts.name}: y-degree {d} is not supported")
+        if d > 2:
+            raise InternalError(f"{ts.name}: y-degree {d} is not supported")
+        if d == 1:
+            h = (-g[0] * inverse_mod(init, phi)) % phi
+            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
+        else:
+            quadratic = _QuadraticFibre(phi, g)
+            for x in roots_of_irreducible(factor):
+                points.extend(quadratic.roots(x, [ts.name]))
     return points, curve
 
 

@@ -30,8 +30,8 @@ from p3p_classify.exact.isolation import isolate, refine_real_root
 from p3p_classify.exact.precision import (BASE_PREC, accuracy_bits, check_precision, next_precision, precision,
                                           working_precision)
 
-__all__ = ["AlgebraicNumber", "roots_of", "primitive", "factor_over_q", "eval_q", "arb_interval", "same_root",
-           "compare_real", "image", "select_root"]
+__all__ = ["AlgebraicNumber", "roots_of", "roots_of_irreducible", "primitive", "factor_over_q", "eval_q", "arb_interval",
+           "same_root", "compare_real", "image", "select_root"]
 
 
 def primitive(poly) -> fmpz_poly:
@@ -244,11 +244,21 @@ def compare_real(u: AlgebraicNumber, v: AlgebraicNumber) -> int:
 
 def roots_of(poly) -> list[AlgebraicNumber]:
     """All distinct complex roots of ``poly`` (any nonzero polynomial over Q), real ones first, ascending."""
+    factors = factor_over_q(poly)
+    if len(factors) == 1:
+        return roots_of_irreducible(factors[0][0])
     out = []
-    for f, _ in factor_over_q(poly):
-        out.extend(AlgebraicNumber(f, z, BASE_PREC) for z in isolate(f, BASE_PREC))
+    for f, _ in factors:
+        out.extend(roots_of_irreducible(f))
     real = sorted((z for z in out if z.is_real), key=lambda z: z.real_ball().mid())
     return real + [z for z in out if not z.is_real]
+
+
+def roots_of_irreducible(f: fmpz_poly) -> list[AlgebraicNumber]:
+    """:func:`roots_of` for a factor from :func:`factor_over_q` (irreducible, primitive, positive
+    leading coefficient), without factorising it again: real roots first, ascending (the order of
+    :func:`~p3p_classify.exact.isolation.isolate`)."""
+    return [AlgebraicNumber(f, z, BASE_PREC) for z in isolate(f, BASE_PREC)]
 
 
 _UX = None
