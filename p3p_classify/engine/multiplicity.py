@@ -1,30 +1,92 @@
 """Intersection multiplicities of p1 = p2 = 0 at isolated solutions, exactly.
 
-A solution is simple (multiplicity 1) exactly when the Jacobian of ES does not
-vanish there.  Otherwise the multiplicity is read off a sheared resultant: with
-u = x - t y and p1 monic in y after the shear (its y^2 coefficient is a nonzero
-constant), Res_y(p1, p2)(u) = c * prod (u - u_P)^(I_P) over the affine solutions P.
-A shear t is accepted when the resultant has as many distinct roots as ES has
-distinct solutions, so that no two solutions share u.
+First the unsheared resultant: where p1 or p2 has a nonzero constant y^2 coefficient (that is,
+unless a = 1 and b = 0), rho(x) = Res_y(p1, p2) = c * prod (x - x_P)^(I_P) over the affine
+solutions P, so the exponent m of the irreducible phi of x_P in rho is the sum of I_P over the
+solutions above x_P.  The solutions above the conjugates of x_P are conjugate, so as many lie
+above each root of phi: when the solutions with x a root of phi number deg phi, each is alone
+above its x and I_P = m; m = 1 also gives I_P = 1.  These tests are exact (divisibility of
+polynomials over Q, counts).
+
+The rest (solutions sharing their x with another, or a = 1, b = 0): a solution is simple
+(multiplicity 1) exactly when the Jacobian of ES does not vanish there.  Otherwise the
+multiplicity is read off a sheared resultant: with u = x - t y and p1 monic in y after the
+shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) = c * prod (u - u_P)^(I_P)
+over the affine solutions P.  A shear t is accepted when the resultant has as many distinct
+roots as ES has distinct solutions, so that no two solutions share u.
 """
 from __future__ import annotations
 
-from flint import fmpq_mpoly_ctx
+from flint import fmpq_mpoly_ctx, fmpq_poly
 
+from p3p_classify.engine.specialise import es_in_y
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
-from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import in_y
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.table.polynomials import es_polynomials
 
-__all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian"]
+__all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian", "resultant_y"]
 
 _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 
-def jacobian(P1, P2):
-    """det of the Jacobian of (P1, P2) with respect to (x, y), as a polynomial."""
-    return P1.derivative("x") * P2.derivative("y") - P1.derivative("y") * P2.derivative("x")
+def _mul(A, B):
+    out = [fmpq_poly([0])] * (len(A) + len(B) - 1)
+    for i, a in enumerate(A):
+        for j, b in enumerate(B):
+            out[i + j] = out[i + j] + a * b
+    return out
+
+
+def jacobian(F1, F2) -> list[fmpq_poly]:
+    """det of the Jacobian of (F1, F2) with respect to (x, y), for polynomials in the ``in_y`` form
+    (coefficients in Q[x] of y^0, y^1, ...; see :mod:`p3p_classify.exact.bivariate`); the same form back."""
+    def d_dx(F):
+        return [c.derivative() for c in F]
+
+    def d_dy(F):
+        return [j * F[j] for j in range(1, len(F))] or [fmpq_poly([0])]
+    A, B = _mul(d_dx(F1), d_dy(F2)), _mul(d_dy(F1), d_dx(F2))
+    n = max(len(A), len(B))
+    zero = fmpq_poly([0])
+    return [(A[k] if k < len(A) else zero) - (B[k] if k < len(B) else zero) for k in range(n)]
+
+
+def resultant_y(F, G) -> fmpq_poly:
+    """Res_y(F, G) in Q[x] for F of y-degree 2 and G of y-degree at most 2 (``in_y`` forms), written out."""
+    f0, f1, f2 = F
+    if len(G) == 3:
+        g0, g1, g2 = G
+        return (f2 * g0 - f0 * g2) ** 2 - (f2 * g1 - f1 * g2) * (f1 * g0 - f0 * g1)
+    if len(G) == 2:
+        g0, g1 = G
+        return f2 * g0 * g0 - f1 * g0 * g1 + f0 * g1 * g1
+    return G[0] * G[0]
+
+
+def _monic_in_y(F) -> bool:
+    return len(F) == 3 and F[2].degree() == 0
+
+
+def _from_resultant(F1, F2, points) -> list:
+    """Set the multiplicities that the unsheared resultant decides (module docstring); the others' points back."""
+    if _monic_in_y(F2):
+        F1, F2 = F2, F1
+    elif not _monic_in_y(F1):
+        return list(points)
+    _, sqf = resultant_y(F1, F2).factor_squarefree()
+    phis = [pt.phi for pt in points]
+    left = []
+    for pt, phi in zip(points, phis):
+        m = next((k for f, k in sqf if f % phi == 0), None)
+        if m is None:           # no solution (a wrong table row); left to the general route, as before
+            left.append(pt)
+        elif m == 1 or sum(1 for other in phis if other == phi) == phi.degree():
+            pt.multiplicity = m
+        else:
+            left.append(pt)
+    return left
 
 
 def _sheared(P, t):
@@ -34,13 +96,19 @@ def _sheared(P, t):
 
 def intersection_multiplicities(params, points) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions)."""
-    P1, P2 = es_polynomials(params)
-    J = in_y(jacobian(P1, P2))
-    singular = [pt for pt in points if pt.vanishes(J)]
-    for pt in points:
+    if not points:
+        return
+    F1, F2 = es_in_y(params)
+    left = _from_resultant(F1, F2, points)
+    if not left:
+        return
+    J = jacobian(F1, F2)
+    singular = [pt for pt in left if pt.vanishes(J)]
+    for pt in left:
         pt.multiplicity = 1
     if not singular:
         return
+    P1, P2 = es_polynomials(params)
     for t in (1, 2, -1, 3, -2, 5, 7, -3, 11, 13):
         S1, S2 = _sheared(P1, t), _sheared(P2, t)
         if S1.degrees()[1] < 2 or not _y2_constant(S1):
@@ -88,8 +156,9 @@ def _which_factor(sqf, pt, t) -> int:
 
 def isolated_multiplicities(params, points) -> None:
     """Set ``.multiplicity`` (= 1, verified by the Jacobian) on isolated solutions next to a curve."""
-    P1, P2 = es_polynomials(params)
-    J = in_y(jacobian(P1, P2))
+    if not points:
+        return
+    J = jacobian(*es_in_y(params))
     for pt in points:
         if pt.vanishes(J):
             raise InternalError(f"singular isolated solution next to a curve at {params} (proved impossible)")

@@ -141,11 +141,13 @@ def test_samplers_land_on_their_strata():
 
 def test_double_point_sampler_vanishes_the_jacobian():
     from p3p_classify.engine.multiplicity import jacobian
+    from p3p_classify.exact.bivariate import in_y
     rng = random.Random(1)
     for _ in range(50):
         pt, (x, y) = double_point(rng)
         P1, P2 = es_polynomials(pt)
-        assert P1(x, y) == 0 and P2(x, y) == 0 and jacobian(P1, P2)(x, y) == 0
+        J = jacobian(in_y(P1), in_y(P2))
+        assert P1(x, y) == 0 and P2(x, y) == 0 and sum(c(x) * y ** j for j, c in enumerate(J)) == 0
 
 
 # ---- near-degenerate instances for the certified fast path (review of issue 3) --------------------
