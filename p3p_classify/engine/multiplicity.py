@@ -3,12 +3,12 @@
 First the unsheared resultant: where p1 or p2 has a nonzero constant y^2 coefficient (that is,
 unless a = 1 and b = 0), rho(x) = Res_y(p1, p2) = c * prod (x - x_P)^(I_P) over the affine
 solutions P, so the exponent m of the irreducible phi of x_P in rho is the sum of I_P over the
-solutions above x_P.  The solutions above the conjugates of x_P are conjugate, so as many lie
-above each root of phi: when the solutions with x a root of phi number deg phi, each is alone
-above its x and I_P = m; m = 1 also gives I_P = 1.  These tests are exact (divisibility of
-polynomials over Q, counts).
+solutions above x_P.  The solutions above the conjugates of x_P are conjugate, so the same
+number k lies above each root of phi (k = the solutions with x a root of phi, over deg phi), each
+with I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1 for all k.  These tests are exact
+(divisibility of polynomials over Q, counts).
 
-The rest (solutions sharing their x with another, or a = 1, b = 0): a solution is simple
+The rest (1 < k < m, or a = 1 and b = 0): a solution is simple
 (multiplicity 1) exactly when the Jacobian of ES does not vanish there.  Otherwise the
 multiplicity is read off a sheared resultant: with u = x - t y and p1 monic in y after the
 shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) = c * prod (u - u_P)^(I_P)
@@ -82,10 +82,14 @@ def _from_resultant(F1, F2, points) -> list:
         m = next((k for f, k in sqf if f % phi == 0), None)
         if m is None:           # no solution (a wrong table row); left to the general route, as before
             left.append(pt)
-        elif m == 1 or sum(1 for other in phis if other == phi) == phi.degree():
-            pt.multiplicity = m
         else:
-            left.append(pt)
+            k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
+            if k == 1:
+                pt.multiplicity = m
+            elif k == m:
+                pt.multiplicity = 1
+            else:
+                left.append(pt)
     return left
 
 

@@ -5,7 +5,7 @@ Everything is decided exactly.
 
 * A solution (x, y) is **physical** when it is real with x > 0, y > 0 and
   v = x^2 + y^2 - r x y > 0 (then X, Y, Z > 0 and Z = c'/sqrt(v)).  :func:`physical_verdict` is
-  the one statement of that test; :func:`is_physical` runs it on exact signs,
+  the one statement of that test; :func:`is_physical` runs it on exact values (balls first),
   :func:`ball_physical` on balls (None where a ball does not decide).
 * A **curve** of solutions (a common factor of p1, p2; the table proves these are lines) is
   physical when it has a physical point (:func:`curve_is_physical`).
@@ -32,6 +32,7 @@ from math import gcd as _gcd
 from flint import arb, fmpq, fmpq_poly
 
 from p3p_classify.errors import InternalError
+from p3p_classify.exact.precision import BASE_PREC, precision
 from p3p_classify.table.formulas import v_in_y, v_value
 
 __all__ = ["SCENE_CONDITIONS", "scene_conditions", "realizability", "physical_verdict", "is_physical",
@@ -73,6 +74,15 @@ def is_physical(pt, r) -> bool:
         return known
     if not pt.is_real:
         return False
+    x = pt.x.rational
+    if x is not None and pt.y_of_x is not None:     # a rational solution: the values themselves
+        y = pt.y_of_x(x)
+        return physical_verdict(v > 0 for v in (x, y, v_value(x, y, fmpq(r))))
+    xb, yb = pt.balls(BASE_PREC)                   # balls first (rigorous), exact signs where they do not decide
+    with precision(BASE_PREC):
+        known = ball_physical(xb.real, yb.real, arb(r))
+    if known is not None:
+        return known
     signs = (lambda: pt.x.sign(), lambda: pt.sign([fmpq_poly([0]), fmpq_poly([1])]), lambda: pt.sign(v_in_y(r)))
     return physical_verdict(sign() > 0 for sign in signs)
 
