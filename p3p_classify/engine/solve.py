@@ -18,7 +18,7 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import in_y_at, univariate_at
+from p3p_classify.engine.specialise import equivalent_y_equation, in_y_at, univariate_at
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
@@ -27,7 +27,7 @@ from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
-from p3p_classify.table.polynomials import es_polynomials
+from p3p_classify.table.polynomials import condition_value, es_polynomials
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials", "CertifiedPoint", "Curve"]
 
@@ -243,8 +243,11 @@ def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
     return fmpq_poly(dense)
 
 
-def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
-    """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve)."""
+def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], bool]:
+    """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve).
+
+    ``values``: the classifier's :class:`ConditionValues` at ``params``, if at hand.
+    """
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
@@ -253,10 +256,15 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
         return [], True
     if f.degree() <= 0:
         return [], False
+    factors = factor_over_q(f)
+    if gy != FREE:
+        cheaper = _cheaper_y(ts, params, values, factors)
+        if cheaper is not None:
+            return cheaper, False
     points = []
     curve = False
     g = in_y_at(gy, params) if gy != FREE else None
-    for factor, _ in factor_over_q(f):
+    for factor, _ in factors:
         if g is None:
             curve = True
             continue
@@ -281,6 +289,31 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
     return points, curve
 
 
+def _cheaper_y(ts: TriangularSet, params, values, factors) -> list[Point] | None:
+    """The points of a set whose large y-equation g = g1 y + g0 has a cheaper equivalent h
+    (:func:`~p3p_classify.engine.specialise.equivalent_y_equation`): where the named g1 is nonzero
+    and h1 is nonzero modulo every factor of f, y = -h0 / h1 is the y of g; otherwise None (use g)."""
+    fx, gy = ts.chain
+    eq = equivalent_y_equation(fx, gy)
+    if eq is None:
+        return None
+    init, name = eq
+    if (values.integer(init) if values is not None else condition_value(init, params)) == 0:
+        return None
+    h = in_y_at(name, params)
+    if len(h) != 2:
+        return None
+    phis = [fmpq_poly(factor) for factor, _ in factors]
+    inits = [h[1] % phi for phi in phis]
+    if any(c == 0 for c in inits):
+        return None
+    points = []
+    for (factor, _), phi, c in zip(factors, phis, inits):
+        y = (-h[0] * inverse_mod(c, phi)) % phi
+        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor))
+    return points
+
+
 def _merge(points: list[Point]) -> list[Point]:
     out: list[Point] = []
     for pt in points:
@@ -296,8 +329,9 @@ def _merge(points: list[Point]) -> list[Point]:
 def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     """The general route: every applying set, exact factorisation, exact multiplicities."""
     collected, infinite = [], False
+    values = cls.values if isinstance(cls.values, ConditionValues) else None
     for ts in cls.triangular_sets:
-        pts, curve = _solve_set(ts, params)
+        pts, curve = _solve_set(ts, params, values)
         collected.extend(pts)
         infinite |= curve
     points = _merge(collected)
