@@ -1,50 +1,129 @@
 """Table polynomials at one parameter point, in the ``in_y`` form (coefficients in Q[x] of y^0, y^1, ...).
 
-The engine's hot path specialises a few table polynomials per point.  Small ones (a few dozen
-monomials in the parameters) go through their compiled coefficient function
-(:func:`p3p_classify.table.polynomials.coefficient_function`: straight Python arithmetic on
-fmpq), large ones through flint's evaluation of each coefficient; both are exact, the choice
-(made once per name) is only about speed: measured, the compiled function wins up to about
-50 monomials (p1, p2, L, Q, R, cubic, the TS*x/TS*y lines) and loses on R8 and Y1.
+The engine's hot path specialises a few table polynomials per point.  Each larger one is compiled
+once into straight-line integer code (Horner's scheme in the parameters): with a common denominator ``den``
+of p, q, r, a, b and P = den p, ..., the coefficients of y^j, brought to one degree D_j in the
+parameters, are ``den^D_j`` times integers, and the row is ``fmpq_poly(integers, den^D_j)`` --
+exact, and several times faster than evaluating each coefficient's fmpq_mpoly (Y1 has 279
+terms).  At large heights the same code runs on flint integers, as the classifier's does
+(:class:`p3p_classify.table.polynomials.IntegerEvaluator`).  Small ones (:data:`FMPQ_UP_TO`) go
+through their compiled fmpq coefficient function.
 
 >>> from p3p_classify.table.polynomials import point
 >>> in_y_at("p2", point(0, 1, 0, 0, 0))          # b = 0: p2 = x^2 - q x + 1, free of y
 [x^2 + (-1)*x + 1]
+>>> in_y_at("p1", point(1, 2, 3, "1/2", 5))
+[(-1/2)*x^2 + 1, 3/2*x + (-1), 1/2]
 """
 from __future__ import annotations
 
+from math import lcm as _lcm
+
 from flint import fmpq_poly
 
-from p3p_classify.table.polynomials import coefficient_function, compiled
+from p3p_classify.table.polynomials import FLINT_FROM_BITS, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "es_in_y", "equivalent_y_equation"]
+__all__ = ["in_y_at", "univariate_at", "es_in_y", "equivalent_y_equation", "integer_rows"]
 
-#: up to this many monomials (over all coefficients) a polynomial is specialised by its compiled function
+#: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
 
-_SPECIALISERS: dict = {}
+_VARS = ("P", "Q", "R", "A", "B", "d")
+
+
+def _horner(terms: dict, var: int = 0) -> str:
+    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme."""
+    if var == len(_VARS) or all(not any(e[var:]) for e in terms):
+        return str(sum(terms.values()))
+    groups: dict = {}
+    for e, c in terms.items():
+        groups.setdefault(e[var], {})[e] = c
+    ks = sorted(groups, reverse=True)
+    v = _VARS[var]
+
+    def power(k):
+        return v if k == 1 else f"{v}**{k}"
+    acc = _horner(groups[ks[0]], var + 1)
+    for prev, k in zip(ks, ks[1:]):
+        acc = f"({acc})*{power(prev - k)} + {_horner(groups[k], var + 1)}"
+    return f"({acc})*{power(ks[-1])}" if ks[-1] else acc
+
+
+def integer_rows(name: str):
+    """``(f, degrees)``: ``f(P, Q, R, A, B, d)`` is, for each y^j, the integers ``d^degrees[j]`` times the
+    coefficients (x^0 first) of the named polynomial at p = P/d, ..., b = B/d (compiled once per name)."""
+    P = compiled(name)
+    rows: dict = {}
+    for i, j, c in P.terms:
+        rows.setdefault(j, {})[i] = {tuple(e): int(v) for e, v in c.to_dict().items()}
+    codes, degrees = [], []
+    for j in range(P.degree_y + 1):
+        row = rows.get(j, {})
+        D = max((sum(e) for c in row.values() for e in c), default=0)
+        width = max(row, default=-1) + 1
+        entries = []
+        for i in range(width):
+            c = row.get(i)
+            entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
+        codes.append("(" + "".join(e + ", " for e in entries) + ")")
+        degrees.append(D)
+    source = f"lambda {', '.join(_VARS)}: ({', '.join(codes)},)"
+    f = eval(compile(source, f"<integer rows of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
+    return f, tuple(degrees)
+
+
+_LAST_POINT: list = [None, None]          # params, (den, integers): the last point's integers, reused
+
+
+def _integers(params):
+    if _LAST_POINT[0] is params:
+        return _LAST_POINT[1]
+    v0, v1, v2, v3, v4 = params
+    qs = (v0.q, v1.q, v2.q, v3.q, v4.q)
+    if sum(q.bit_length() for q in qs) >= FLINT_FROM_BITS:
+        den = qs[0].lcm(qs[1]).lcm(qs[2]).lcm(qs[3]).lcm(qs[4])
+        got = (den, tuple(v.p * (den // q) for v, q in zip(params, qs)))
+    else:
+        iq = [int(q) for q in qs]
+        den = _lcm(*iq)
+        got = (den, tuple(int(v.p) * (den // q) for v, q in zip(params, iq)))
+    _LAST_POINT[:] = [params, got]
+    return got
+
+
+#: up to this many terms a polynomial is specialised by its compiled fmpq coefficient function
+#: (:func:`p3p_classify.table.polynomials.coefficient_function`: no integer conversion, cheaper for
+#: p1, p2, L, Q and the TS*x / TS*y lines); measured
+FMPQ_UP_TO = 16
 
 
 def _specialiser(name: str):
     P = compiled(name)
-    if sum(len(c.to_dict()) for _, _, c in P.terms) > COMPILED_UP_TO:
-        return P.specialise_in_y
-    f, widths = coefficient_function(name)
-    cuts = []
-    start = 0
-    for w in widths:
-        cuts.append((start, start + w))
-        start += w
+    if sum(len(c.to_dict()) for _, _, c in P.terms) <= FMPQ_UP_TO:
+        f, widths = coefficient_function(name)
+        cuts, start = [], 0
+        for w in widths:
+            cuts.append((start, start + w))
+            start += w
+
+        def at(params):
+            vals = f(*params)
+            return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
+        return at
+    f, degrees = integer_rows(name)
 
     def at(params):
-        vals = f(*params)
-        return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
+        den, ints = _integers(params)
+        return [fmpq_poly(list(r), den ** k) if r else fmpq_poly([0]) for r, k in zip(f(*ints, den), degrees)]
     return at
 
 
+_SPECIALISERS: dict = {}
+
+
 def in_y_at(name: str, params) -> list[fmpq_poly]:
-    """The named table polynomial at ``params`` as coefficients in Q[x] of y^0 .. y^d, d its y-degree there
-    (no trailing zero rows: the zero polynomial is ``[0]``)."""
+    """The named table polynomial at ``params`` (a tuple of fmpq) as coefficients in Q[x] of y^0 .. y^d,
+    d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``)."""
     at = _SPECIALISERS.get(name)
     if at is None:
         at = _SPECIALISERS[name] = _specialiser(name)
