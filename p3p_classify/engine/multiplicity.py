@@ -1,19 +1,17 @@
 """Intersection multiplicities of p1 = p2 = 0 at isolated solutions, exactly.
 
-First the unsheared resultant: where p1 or p2 has a nonzero constant y^2 coefficient (that is,
-unless a = 1 and b = 0), rho(x) = Res_y(p1, p2) = c * prod (x - x_P)^(I_P) over the affine
-solutions P, so the exponent m of the irreducible phi of x_P in rho is the sum of I_P over the
-solutions above x_P.  The solutions above the conjugates of x_P are conjugate, so the same
-number k lies above each root of phi (k = the solutions with x a root of phi, over deg phi), each
-with I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1 for all k.  These tests are exact
-(divisibility of polynomials over Q, counts).
-
-The rest (1 < k < m, or a = 1 and b = 0): a solution is simple
-(multiplicity 1) exactly when the Jacobian of ES does not vanish there.  Otherwise the
-multiplicity is read off a sheared resultant: with u = x - t y and p1 monic in y after the
-shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) = c * prod (u - u_P)^(I_P)
-over the affine solutions P.  A shear t is accepted when the resultant has as many distinct
-roots as ES has distinct solutions, so that no two solutions share u.
+* The unsheared resultant: where p1 or p2 has a nonzero constant y^2 coefficient (that is, unless
+  a = 1 and b = 0), rho(x) = Res_y(p1, p2) = c * prod (x - x_P)^(I_P) over the affine solutions P,
+  so the exponent m of the irreducible phi of x_P in rho is the sum of I_P over the solutions
+  above x_P.  The solutions above the conjugates of x_P are conjugate, so the same number k lies
+  above each root of phi (k = the solutions with x a root of phi, over deg phi), each with
+  I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
+* The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
+  (at a rational solution, its exact value).
+* A sheared resultant for the singular solutions the first test leaves: with u = x - t y and p1
+  monic in y after the shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) =
+  c * prod (u - u_P)^(I_P) over the affine solutions P.  A shear t is accepted when the resultant
+  has as many distinct roots as ES has distinct solutions, so that no two solutions share u.
 """
 from __future__ import annotations
 
@@ -31,26 +29,26 @@ __all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian",
 _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 
-def _mul(A, B):
-    out = [fmpq_poly([0])] * (len(A) + len(B) - 1)
-    for i, a in enumerate(A):
-        for j, b in enumerate(B):
-            out[i + j] = out[i + j] + a * b
-    return out
+def _conic(F) -> tuple:
+    """(A, B, C, D, E) of F = A x^2 + B x y + C y^2 + D x + E y + const, from its ``in_y`` form."""
+    if len(F) > 3 or any(c.degree() > 2 - j for j, c in enumerate(F)):
+        raise InternalError(f"not a conic: {F}")
+    row = list(F) + [fmpq_poly([0])] * (3 - len(F))
+    return row[0][2], row[1][1], row[2][0], row[0][1], row[1][0]
 
 
 def jacobian(F1, F2) -> list[fmpq_poly]:
-    """det of the Jacobian of (F1, F2) with respect to (x, y), for polynomials in the ``in_y`` form
-    (coefficients in Q[x] of y^0, y^1, ...; see :mod:`p3p_classify.exact.bivariate`); the same form back."""
-    def d_dx(F):
-        return [c.derivative() for c in F]
+    """det of the Jacobian of the conics (F1, F2) with respect to (x, y), both in the ``in_y`` form
+    (coefficients in Q[x] of y^0, y^1, ...; see :mod:`p3p_classify.exact.bivariate`); the same form back.
 
-    def d_dy(F):
-        return [j * F[j] for j in range(1, len(F))] or [fmpq_poly([0])]
-    A, B = _mul(d_dx(F1), d_dy(F2)), _mul(d_dy(F1), d_dx(F2))
-    n = max(len(A), len(B))
-    zero = fmpq_poly([0])
-    return [(A[k] if k < len(A) else zero) - (B[k] if k < len(B) else zero) for k in range(n)]
+    With F = A x^2 + B x y + C y^2 + D x + E y + const: F_x = 2A x + B y + D, F_y = B x + 2C y + E,
+    and det J = F1_x F2_y - F1_y F2_x, expanded.
+    """
+    A1, B1, C1, D1, E1 = _conic(F1)
+    A2, B2, C2, D2, E2 = _conic(F2)
+    return [fmpq_poly([D1 * E2 - E1 * D2, 2 * (A1 * E2 - A2 * E1) + D1 * B2 - B1 * D2, 2 * (A1 * B2 - A2 * B1)]),
+            fmpq_poly([B1 * E2 - E1 * B2 + 2 * (C2 * D1 - C1 * D2), 4 * (A1 * C2 - A2 * C1)]),
+            fmpq_poly([2 * (B1 * C2 - B2 * C1)])]
 
 
 def resultant_y(F, G) -> fmpq_poly:
@@ -69,28 +67,44 @@ def _monic_in_y(F) -> bool:
     return len(F) == 3 and F[2].degree() == 0
 
 
-def _from_resultant(F1, F2, points) -> list:
-    """Set the multiplicities that the unsheared resultant decides (module docstring); the others' points back."""
+def _from_resultant(F1, F2, points, which) -> list:
+    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
+    docstring; ``points``: every solution); the others back."""
     if _monic_in_y(F2):
         F1, F2 = F2, F1
     elif not _monic_in_y(F1):
-        return list(points)
+        return list(which)
     _, sqf = resultant_y(F1, F2).factor_squarefree()
     phis = [pt.phi for pt in points]
     left = []
-    for pt, phi in zip(points, phis):
+    for pt in which:
+        phi = pt.phi
         m = next((k for f, k in sqf if f % phi == 0), None)
         if m is None:           # no solution (a wrong table row); left to the general route, as before
             left.append(pt)
+            continue
+        k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
+        if k == 1:
+            pt.multiplicity = m
+        elif k == m:
+            pt.multiplicity = 1
         else:
-            k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
-            if k == 1:
-                pt.multiplicity = m
-            elif k == m:
-                pt.multiplicity = 1
-            else:
-                left.append(pt)
+            left.append(pt)
     return left
+
+
+def _rational(pt):
+    """(x, y) of a rational solution as fmpq, else None."""
+    x = pt.x.rational
+    return None if x is None or pt.y_of_x is None else (x, pt.y_of_x(x))
+
+
+def _jacobian_at(F1, F2, x, y):
+    """det J of the conics (F1, F2) at the rational point (x, y), exactly (``in_y`` forms)."""
+    A1, B1, C1, D1, E1 = _conic(F1)
+    A2, B2, C2, D2, E2 = _conic(F2)
+    return ((2 * A1 * x + B1 * y + D1) * (B2 * x + 2 * C2 * y + E2)
+            - (B1 * x + 2 * C1 * y + E1) * (2 * A2 * x + B2 * y + D2))
 
 
 def _sheared(P, t):
@@ -99,19 +113,33 @@ def _sheared(P, t):
 
 
 def intersection_multiplicities(params, points) -> None:
-    """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions)."""
+    """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
+
+    All solutions rational: det J at each, exactly, and the resultant for the singular ones; otherwise
+    the resultant first (one factorisation decides most), det J for what it leaves.  Then the shears.
+    """
     if not points:
         return
     F1, F2 = es_in_y(params)
-    left = _from_resultant(F1, F2, points)
+    rational = [_rational(pt) for pt in points]
+    if None not in rational:
+        singular = []
+        for pt, (x, y) in zip(points, rational):
+            pt.multiplicity = 1
+            if _jacobian_at(F1, F2, x, y) == 0:
+                singular.append(pt)
+        left = _from_resultant(F1, F2, points, singular) if singular else []
+    else:
+        left = _from_resultant(F1, F2, points, points)
+        if left:
+            J = jacobian(F1, F2)
+            simple = [not pt.vanishes(J) for pt in left]
+            for pt in left:
+                pt.multiplicity = 1
+            left = [pt for pt, s in zip(left, simple) if not s]
     if not left:
         return
-    J = jacobian(F1, F2)
-    singular = [pt for pt in left if pt.vanishes(J)]
-    for pt in left:
-        pt.multiplicity = 1
-    if not singular:
-        return
+    singular = left
     P1, P2 = es_polynomials(params)
     for t in (1, 2, -1, 3, -2, 5, 7, -3, 11, 13):
         S1, S2 = _sheared(P1, t), _sheared(P2, t)

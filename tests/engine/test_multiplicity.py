@@ -48,3 +48,37 @@ def test_which_factor_refines_without_a_cap_and_honours_a_set_one():
     assert _which_factor(sqf, _SlowBalls(), 0) == 2
     with precision_cap(256), pytest.raises(PrecisionError, match="sheared resultant"):
         _which_factor(sqf, _SlowBalls(), 0)
+
+
+def test_conic_jacobian_is_the_determinant_of_the_derivatives():
+    # the closed form of det J for two conics against flint's derivatives of p1, p2 on every stratum
+    import random
+
+    from p3p_classify.engine.multiplicity import jacobian
+    from p3p_classify.exact.bivariate import in_y
+    from p3p_classify.research.strata import SAMPLERS
+    from p3p_classify.table.polynomials import es_polynomials
+    rng = random.Random(5)
+    for sample in SAMPLERS.values():
+        for _ in range(3):
+            P1, P2 = es_polynomials(sample(rng))
+            J = in_y(P1.derivative("x") * P2.derivative("y") - P1.derivative("y") * P2.derivative("x"))
+            got = jacobian(in_y(P1), in_y(P2))
+            assert got[:len(J)] == J and all(c == 0 for c in got[len(J):])
+
+
+def test_multiplicities_from_the_unsheared_resultant_match_the_oracle():
+    # double solutions (one singular point alone above its x) and points sharing their x (p = r = 0)
+    import random
+
+    from p3p_classify.research.strata import SAMPLERS
+    from p3p_classify.verify.oracle import check_against_oracle
+    from p3p_classify.engine.solve import solve_point
+    rng = random.Random(11)
+    seen = set()
+    for name in ("double solution (det J = 0)", "p=r=0", "K=0", "b=0,a=1"):
+        for _ in range(15):
+            res = solve_point(SAMPLERS[name](rng), fast_path=False)
+            check_against_oracle(res)
+            seen.update(pt.multiplicity for pt in res.points)
+    assert {1, 2} <= seen
