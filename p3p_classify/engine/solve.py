@@ -18,7 +18,7 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import equivalent_y_equation, in_y_at, univariate_at
+from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, univariate_at
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
@@ -197,6 +197,10 @@ class _QuadraticFibre:
             # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
             self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
         c1, c2, disc = self.c1, self.c2, self.disc
+        if phi.degree() == 1:
+            got = self._rational_x(x, sets)
+            if got is not None:
+                return got
 
         def candidate(sign):
             def enclosure(prec):
@@ -209,6 +213,29 @@ class _QuadraticFibre:
 
         return [Point(x, phi, quadratic=(c2, c1, self.c0), y=select_root(self._psi_factors, candidate(sign)), sets=sets)
                 for sign in (1, -1)]
+
+    def _rational_x(self, x, sets) -> list[Point] | None:
+        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational: y = h(x)
+        with h constant.  Otherwise psi's two roots, told apart exactly: the +sqrt(disc) candidate is the larger
+        real root when c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign
+        of c2 (read off an isolating ball; None where the ball does not show it)."""
+        c2, c1, phi = self.c2[0], self.c1[0], self.phi
+        factors = self._psi_factors
+        if len(factors) == 2:
+            ys = [fmpq(-f[0], f[1]) for f in factors]
+            ys.sort(key=lambda v: -(2 * c2 * v + c1))       # 2 c2 y + c1 = +-sqrt(disc): the + one first
+            return [Point(x, phi, y_of_x=fmpq_poly([v]), sets=sets) for v in ys]
+        low, high = roots_of_irreducible(factors[0])
+        if self.disc[0] > 0:                                 # real: ascending from the isolation
+            plus, minus = (high, low) if c2 > 0 else (low, high)
+        else:
+            up = [z for z in (low, high) if z.current_ball().imag > 0]
+            if len(up) != 1:
+                return None
+            plus = up[0] if c2 > 0 else (low if up[0] is high else high)
+            minus = high if plus is low else low
+        quadratic = (self.c2, self.c1, self.c0)
+        return [Point(x, phi, quadratic=quadratic, y=y, sets=sets) for y in (plus, minus)]
 
 
 _XY_RES = fmpq_mpoly_ctx.get(("x", "Y"), "lex")
@@ -337,11 +364,12 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     points = _merge(collected)
     result = SolveResult(params, cls, points, infinite)
     if infinite:
-        P1, P2 = es_polynomials(params)
+        P1, P2 = es_mpolys(params)
         factors = [f for f, _ in P1.gcd(P2).factor()[1]]
         result.curves = [Curve(f, curve_is_physical(f, params[2])) for f in factors]
-        curve_polys = [in_y(f) for f in factors]
-        result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
+        if points:
+            curve_polys = [in_y(f) for f in factors]
+            result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:

@@ -21,9 +21,9 @@ from math import lcm as _lcm
 
 from flint import fmpq_poly
 
-from p3p_classify.table.polynomials import FLINT_FROM_BITS, coefficient_function, compiled
+from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "es_in_y", "equivalent_y_equation", "integer_rows"]
+__all__ = ["in_y_at", "univariate_at", "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation", "integer_rows"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -189,3 +189,15 @@ def _find_equivalent(f_name: str, g_name: str):
         if divmod(part(h, 1) * g - g1 * h, f)[1] == 0:
             best = name
     return None if best is None else (init, best)
+
+
+def as_mpoly(rows: list[fmpq_poly]):
+    """A polynomial in the ``in_y`` form as an fmpq_mpoly over :data:`p3p_classify.table.polynomials.XY`."""
+    return XY.from_dict({(i, j): c for j, row in enumerate(rows) for i, c in enumerate(row.coeffs()) if c != 0})
+
+
+def es_mpolys(params):
+    """ES = (p1, p2) at ``params`` as fmpq_mpoly in (x, y): :func:`~p3p_classify.table.polynomials.es_polynomials`,
+    built from :func:`es_in_y` (cheaper than evaluating each coefficient's fmpq_mpoly)."""
+    F1, F2 = es_in_y(params)
+    return as_mpoly(F1), as_mpoly(F2)
