@@ -49,13 +49,16 @@ def _horner(terms: dict, var: int = 0) -> str:
     return f"({acc})*{power(ks[-1])}" if ks[-1] else acc
 
 
-def integer_rows(name: str):
+def integer_rows(name: str, zero: tuple = ()):
     """``(f, degrees)``: ``f(P, Q, R, A, B, d)`` is, for each y^j, the integers ``d^degrees[j]`` times the
-    coefficients (x^0 first) of the named polynomial at p = P/d, ..., b = B/d (compiled once per name)."""
+    coefficients (x^0 first) of the named polynomial at p = P/d, ..., b = B/d.  ``zero``: positions of the
+    parameters known to be 0 (their monomials are left out: a stratum's own, shorter code)."""
     P = compiled(name)
     rows: dict = {}
     for i, j, c in P.terms:
-        rows.setdefault(j, {})[i] = {tuple(e): int(v) for e, v in c.to_dict().items()}
+        terms = {tuple(e): int(v) for e, v in c.to_dict().items() if not any(e[k] for k in zero)}
+        if terms:
+            rows.setdefault(j, {})[i] = terms
     codes, degrees = [], []
     for j in range(P.degree_y + 1):
         row = rows.get(j, {})
@@ -67,7 +70,7 @@ def integer_rows(name: str):
             entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
         codes.append("(" + "".join(e + ", " for e in entries) + ")")
         degrees.append(D)
-    source = f"lambda {', '.join(_VARS)}: ({', '.join(codes)},)"
+    source = f"lambda {', '.join(_VARS)}: ({''.join(c + ', ' for c in codes)})"
     f = eval(compile(source, f"<integer rows of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
     return f, tuple(degrees)
 
@@ -82,11 +85,12 @@ def _integers(params):
     qs = (v0.q, v1.q, v2.q, v3.q, v4.q)
     if sum(q.bit_length() for q in qs) >= FLINT_FROM_BITS:
         den = qs[0].lcm(qs[1]).lcm(qs[2]).lcm(qs[3]).lcm(qs[4])
-        got = (den, tuple(v.p * (den // q) for v, q in zip(params, qs)))
+        ints = tuple(v.p * (den // q) for v, q in zip(params, qs))
     else:
         iq = [int(q) for q in qs]
         den = _lcm(*iq)
-        got = (den, tuple(int(v.p) * (den // q) for v, q in zip(params, iq)))
+        ints = tuple(int(v.p) * (den // q) for v, q in zip(params, iq))
+    got = (den, ints, tuple(k for k, v in enumerate(ints) if v == 0))
     _LAST_POINT[:] = [params, got]
     return got
 
@@ -110,10 +114,14 @@ def _specialiser(name: str):
             vals = f(*params)
             return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
         return at
-    f, degrees = integer_rows(name)
+    compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
 
     def at(params):
-        den, ints = _integers(params)
+        den, ints, zero = _integers(params)
+        got = compiled_for.get(zero)
+        if got is None:
+            got = compiled_for[zero] = integer_rows(name, zero)
+        f, degrees = got
         return [fmpq_poly(list(r), den ** k) if r else fmpq_poly([0]) for r, k in zip(f(*ints, den), degrees)]
     return at
 

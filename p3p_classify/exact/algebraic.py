@@ -244,12 +244,9 @@ def compare_real(u: AlgebraicNumber, v: AlgebraicNumber) -> int:
 
 def roots_of(poly) -> list[AlgebraicNumber]:
     """All distinct complex roots of ``poly`` (any nonzero polynomial over Q), real ones first, ascending."""
-    factors = factor_over_q(poly)
-    if len(factors) == 1:
-        return roots_of_irreducible(factors[0][0])
     out = []
-    for f, _ in factors:
-        out.extend(roots_of_irreducible(f))
+    for f, _ in factor_over_q(poly):
+        out.extend(_isolated_roots(f))
     real = sorted((z for z in out if z.is_real), key=lambda z: z.real_ball().mid())
     return real + [z for z in out if not z.is_real]
 
@@ -257,7 +254,14 @@ def roots_of(poly) -> list[AlgebraicNumber]:
 def roots_of_irreducible(f: fmpz_poly) -> list[AlgebraicNumber]:
     """:func:`roots_of` for a factor from :func:`factor_over_q` (irreducible, primitive, positive
     leading coefficient), without factorising it again: real roots first, ascending (the order of
-    :func:`~p3p_classify.exact.isolation.isolate`)."""
+    :func:`~p3p_classify.exact.isolation.isolate`).  A rational root gets its exact value as its ball."""
+    if f.degree() == 1:
+        v = fmpq(-f[0], f[1])
+        return [AlgebraicNumber(f, acb(v), BASE_PREC)]
+    return _isolated_roots(f)
+
+
+def _isolated_roots(f: fmpz_poly) -> list[AlgebraicNumber]:
     return [AlgebraicNumber(f, z, BASE_PREC) for z in isolate(f, BASE_PREC)]
 
 
