@@ -1,7 +1,9 @@
 """Scale figures of the streaming runner and the engine, measured side by side in one run.
 
     python3 benchmarks/bench_scale.py [--batch 10000,100000] [--pose 1000,10000] [--workers 1,2]
-                                      [--dask 2] [--strata 3] [--quick]
+                                      [--dask 2] [--strata 3] [--repeat 5] [--height 1] [--quick]
+
+(a size list of 0 skips that table: ``--batch 0 --pose 0 --height 0 --strata 20`` prints the strata only)
 
 Printed (nothing is asserted; speed is never a test):
 
@@ -13,8 +15,9 @@ Printed (nothing is asserted; speed is never a test):
 * ``--scheduler local:K`` (dask LocalCluster) beside the local run: wall time and whether the bytes
   are the same;
 * per stratum of :data:`p3p_classify.research.strata.SAMPLERS`: the engine (``solve_point``: classify,
-  solve, curves) beside the independent route (:mod:`p3p_classify.verify.oracle`: resultant and
-  factorisation over Q), and their ratio (the aim: at most 0.5);
+  solve, curves, 30 digits) beside the independent route (:mod:`p3p_classify.verify.oracle`: resultant
+  and factorisation over Q), the two interleaved per point in CPU time, and their ratio (the aim: at
+  most 0.5);
 * the height exponent (how CPU time grows with the bit height of the parameters: the slope of
   log time over log height) and the cost of ``--digits`` 30 / 100 / 300.
 
@@ -124,6 +127,20 @@ def _best(fn, *args, repeat: int = 3) -> float:
     return best
 
 
+def _best_pair(f, g, args, repeat: int = 5) -> tuple[float, float]:
+    """The least CPU time of f(*args) and of g(*args) over ``repeat`` runs, the two interleaved (a shared
+    machine slows both alike)."""
+    bf = bg = math.inf
+    for _ in range(repeat):
+        t = time.process_time()
+        f(*args)
+        u = time.process_time()
+        g(*args)
+        w = time.process_time()
+        bf, bg = min(bf, u - t), min(bg, w - u)
+    return bf, bg
+
+
 def _independent(params):
     from p3p_classify.table.polynomials import es_polynomials
     from p3p_classify.verify.oracle import _isolated_next_to_curve, oracle_solutions
@@ -139,21 +156,25 @@ def _engine(params, digits: int = 30):
     return result_to_dict(solve_point(params), digits)
 
 
-def strata_table(per_stratum: int, seed: int) -> None:
+def strata_table(per_stratum: int, seed: int, repeat: int = 5) -> None:
     from p3p_classify.research.strata import SAMPLERS
-    print("\nper stratum: median CPU ms per point, the engine (classify + solve + curves + 30 digits) beside the "
-          "independent route (no decimals)")
+    print("\nper stratum: median over its points of the least CPU ms of the engine (classify + solve + curves + "
+          f"30 digits) and of the independent route (no decimals), {repeat} runs each, interleaved; ratio: "
+          "median of the per-point ratios")
     print(f"{'stratum':32s} {'engine':>8} {'indep.':>8} {'ratio':>6}")
     rng = random.Random(seed)
     for name, sample in SAMPLERS.items():
-        eng, ind = [], []
+        eng, ind, ratios = [], [], []
         for _ in range(per_stratum):
             params = sample(rng)
             _engine(params)                           # the stratum's rows compiled once, as in a batch
-            eng.append(_best(_engine, params))
-            ind.append(_best(_independent, params))
+            _independent(params)
+            e, i = _best_pair(_engine, _independent, (params,), repeat)
+            eng.append(e)
+            ind.append(i)
+            ratios.append(e / i)
         e, i = statistics.median(eng), statistics.median(ind)
-        print(f"{name:32s} {e * 1e3:>8.2f} {i * 1e3:>8.2f} {e / i:>6.2f}")
+        print(f"{name:32s} {e * 1e3:>8.3f} {i * 1e3:>8.3f} {statistics.median(ratios):>6.2f}")
 
 
 def height_and_digits(scenes: list[str], seed: int) -> None:
@@ -194,24 +215,30 @@ def main(argv=None) -> None:
     ap.add_argument("--workers", default="1,2", help="--workers values")
     ap.add_argument("--dask", type=int, default=2, help="LocalCluster workers for the dask comparison (0: skip)")
     ap.add_argument("--strata", type=int, default=3, help="points per stratum (0: skip)")
+    ap.add_argument("--repeat", type=int, default=5, help="runs per point in the strata table (the least counts)")
+    ap.add_argument("--height", type=int, default=1, help="the height and digits figures (0: skip)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--quick", action="store_true", help="small sizes, to check that the script runs")
     ns = ap.parse_args(argv)
     if ns.quick:
         ns.batch, ns.pose, ns.strata = "2000,8000", "300,1200", 1
-    sizes = lambda text: [int(v) for v in text.split(",") if v]  # noqa: E731
+    sizes = lambda text: [int(v) for v in text.split(",") if v and int(v) > 0]  # noqa: E731  (0: skip)
     workers = [int(v) for v in ns.workers.split(",")]
     print(f"bench_scale: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; python {sys.version.split()[0]}")
     scenes = _scenes(300, ns.seed)
     with tempfile.TemporaryDirectory() as tmp:
-        runner_table("batch", batch_lines(scenes), sizes(ns.batch), workers, tmp)
-        runner_table("pose-batch", scenes, sizes(ns.pose), workers, tmp)
-        if ns.dask:
+        if sizes(ns.batch):
+            runner_table("batch", batch_lines(scenes), sizes(ns.batch), workers, tmp)
+        if sizes(ns.pose):
+            runner_table("pose-batch", scenes, sizes(ns.pose), workers, tmp)
+        if ns.dask and sizes(ns.batch):
             dask_table("batch", batch_lines(scenes), sizes(ns.batch)[0], ns.dask, tmp)
+        if ns.dask and sizes(ns.pose):
             dask_table("pose-batch", scenes, sizes(ns.pose)[0], ns.dask, tmp)
     if ns.strata:
-        strata_table(ns.strata, ns.seed)
-    height_and_digits(scenes, ns.seed)
+        strata_table(ns.strata, ns.seed, ns.repeat)
+    if ns.height:
+        height_and_digits(scenes, ns.seed)
 
 
 if __name__ == "__main__":

@@ -278,7 +278,7 @@ def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], boo
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
-    f = univariate_at(fx, params)
+    f = univariate_at(fx, params, values)
     if f == 0:
         return [], True
     if f.degree() <= 0:

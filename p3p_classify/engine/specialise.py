@@ -23,7 +23,8 @@ from flint import fmpq_poly
 
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation", "integer_rows"]
+__all__ = ["in_y_at", "univariate_at", "named_coefficients", "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation",
+           "integer_rows"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -127,23 +128,55 @@ def _specialiser(name: str):
 
 
 _SPECIALISERS: dict = {}
+_NAMED: dict = {}
 
 
-def in_y_at(name: str, params) -> list[fmpq_poly]:
+def named_coefficients(name: str):
+    """For a table polynomial whose every coefficient (of x^i y^j) is a named condition of the table (R: a0..a4),
+    ``[(j, [condition of x^0 y^j, x^1 y^j, ...])...]`` (checked once, exactly); else None.  The classifier has
+    already computed those values exactly (:class:`~p3p_classify.engine.classify.ConditionValues`)."""
+    if name not in _NAMED:
+        from p3p_classify.table.decomposition import CONDITIONS
+        from p3p_classify.table.text import FLINT_RING, flint_namespace
+        ns = flint_namespace()
+        groups: dict = {}
+        for e, c in ns[name].to_dict().items():
+            groups.setdefault(e[5:], {})[e[:5] + (0, 0)] = c
+        named = {}
+        for ij, d in groups.items():
+            c = FLINT_RING.from_dict(d)
+            named[ij] = next((n for n in CONDITIONS if ns[n] == c), None)
+        if None in named.values():
+            _NAMED[name] = None
+        else:
+            top = max(j for _, j in named)
+            _NAMED[name] = [(j, [named.get((i, j)) for i in range(1 + max((i for i, jj in named if jj == j), default=-1))])
+                            for j in range(top + 1)]
+    return _NAMED[name]
+
+
+def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
     """The named table polynomial at ``params`` (a tuple of fmpq) as coefficients in Q[x] of y^0 .. y^d,
-    d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``)."""
-    at = _SPECIALISERS.get(name)
-    if at is None:
-        at = _SPECIALISERS[name] = _specialiser(name)
-    rows = at(params)
+    d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``).  ``values``: the classifier's
+    exact condition values at ``params``, if at hand (a polynomial of named coefficients is read from them)."""
+    named = named_coefficients(name) if values is not None else None
+    if named is not None:
+        zero = fmpq_poly([0])
+        rows = [fmpq_poly([values[n] if n is not None else 0 for n in row]) if row else zero for _, row in named]
+    else:
+        at = _SPECIALISERS.get(name)
+        if at is None:
+            at = _SPECIALISERS[name] = _specialiser(name)
+        rows = at(params)
     while len(rows) > 1 and rows[-1] == 0:
         rows.pop()
     return rows
 
 
-def univariate_at(name: str, params) -> fmpq_poly:
-    """The named table polynomial at ``params`` as a polynomial in x; ValueError if y still occurs."""
-    rows = in_y_at(name, params)
+def univariate_at(name: str, params, values=None) -> fmpq_poly:
+    """The named table polynomial at ``params`` as a polynomial in x; ValueError if y still occurs
+    (``values`` as in :func:`in_y_at`)."""
+    rows = in_y_at(name, params, values)
     if len(rows) > 1:
         raise ValueError(f"{name} depends on y at this point")
     return rows[0]
