@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.engine.specialise import es_in_y
+from p3p_classify.engine.specialise import conic_at, es_in_y
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
 from p3p_classify.exact.bivariate import in_y
@@ -99,10 +99,10 @@ def _rational(pt):
     return None if x is None or pt.y_of_x is None else (x, pt.y_of_x(x))
 
 
-def _jacobian_at(F1, F2, x, y):
-    """det J of the conics (F1, F2) at the rational point (x, y), exactly (``in_y`` forms)."""
-    A1, B1, C1, D1, E1 = _conic(F1)
-    A2, B2, C2, D2, E2 = _conic(F2)
+def _jacobian_at(params, x, y):
+    """det J of ES (two conics) at the rational point (x, y), exactly."""
+    A1, B1, C1, D1, E1, _ = conic_at("p1", params)
+    A2, B2, C2, D2, E2, _ = conic_at("p2", params)
     return ((2 * A1 * x + B1 * y + D1) * (B2 * x + 2 * C2 * y + E2)
             - (B1 * x + 2 * C1 * y + E1) * (2 * A2 * x + B2 * y + D2))
 
@@ -120,16 +120,19 @@ def intersection_multiplicities(params, points) -> None:
     """
     if not points:
         return
-    F1, F2 = es_in_y(params)
     rational = [_rational(pt) for pt in points]
     if None not in rational:
         singular = []
         for pt, (x, y) in zip(points, rational):
             pt.multiplicity = 1
-            if _jacobian_at(F1, F2, x, y) == 0:
+            if _jacobian_at(params, x, y) == 0:
                 singular.append(pt)
-        left = _from_resultant(F1, F2, points, singular) if singular else []
+        if not singular:
+            return
+        F1, F2 = es_in_y(params)
+        left = _from_resultant(F1, F2, points, singular)
     else:
+        F1, F2 = es_in_y(params)
         left = _from_resultant(F1, F2, points, points)
         if left:
             J = jacobian(F1, F2)

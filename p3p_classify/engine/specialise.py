@@ -23,8 +23,8 @@ from flint import fmpq_poly
 
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "named_coefficients", "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation",
-           "integer_rows"]
+__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "es_in_y", "es_mpolys", "as_mpoly",
+           "equivalent_y_equation", "integer_rows"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -242,3 +242,24 @@ def es_mpolys(params):
     built from :func:`es_in_y` (cheaper than evaluating each coefficient's fmpq_mpoly)."""
     F1, F2 = es_in_y(params)
     return as_mpoly(F1), as_mpoly(F2)
+
+
+_CONICS: dict = {}
+
+
+def conic_at(name: str, params) -> tuple:
+    """(A, B, C, D, E, F) of a table polynomial of total degree <= 2 at ``params``:
+    A x^2 + B x y + C y^2 + D x + E y + F (its compiled coefficient function; no polynomials built)."""
+    got = _CONICS.get(name)
+    if got is None:
+        f, widths = coefficient_function(name)
+        if any(w > 3 - j for j, w in enumerate(widths)) or len(widths) > 3:
+            raise ValueError(f"{name} is not a conic")
+        start = [sum(widths[:j]) for j in range(len(widths))]
+
+        def index(i, j):
+            return start[j] + i if j < len(widths) and i < widths[j] else None
+        got = _CONICS[name] = (f, tuple(index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))))
+    f, where = got
+    vals = f(*params)
+    return tuple(vals[k] if k is not None else 0 for k in where)
