@@ -20,7 +20,7 @@ from p3p_classify.engine.physical import curve_is_physical, is_physical, realiza
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
 from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, univariate_at
 from p3p_classify.errors import InputError, InternalError
-from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of_irreducible, select_root
+from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
@@ -283,7 +283,7 @@ def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], boo
         return [], True
     if f.degree() <= 0:
         return [], False
-    factors = factor_over_q(f)
+    factors = [(primitive(f), 1)] if f.degree() == 1 else factor_over_q(f)     # a line is irreducible
     if gy != FREE:
         cheaper = _cheaper_y(ts, params, values, factors)
         if cheaper is not None:
@@ -307,7 +307,11 @@ def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], boo
         if d > 2:
             raise InternalError(f"{ts.name}: y-degree {d} is not supported")
         if d == 1:
-            h = (-g[0] * inverse_mod(init, phi)) % phi
+            if phi.degree() == 1:           # x rational: y = -g0(x) / g1(x), a constant mod phi
+                x0 = fmpq(-phi[0], phi[1])
+                h = fmpq_poly([-g[0](x0) / init[0]])
+            else:
+                h = (-g[0] * inverse_mod(init, phi)) % phi
             points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
         else:
             quadratic = _QuadraticFibre(phi, g)
