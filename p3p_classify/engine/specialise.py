@@ -76,12 +76,14 @@ def integer_rows(name: str, zero: tuple = ()):
     return f, tuple(degrees)
 
 
-_LAST_POINT: list = [None, None]          # params, (den, integers): the last point's integers, reused
+_LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: the last point's, reused (one
+                                          # reference, read and replaced at once: safe across threads)
 
 
 def _integers(params):
-    if _LAST_POINT[0] is params:
-        return _LAST_POINT[1]
+    last = _LAST_POINT[0]
+    if last[0] is params:
+        return last[1]
     v0, v1, v2, v3, v4 = params
     qs = (v0.q, v1.q, v2.q, v3.q, v4.q)
     if sum(q.bit_length() for q in qs) >= FLINT_FROM_BITS:
@@ -92,7 +94,7 @@ def _integers(params):
         den = _lcm(*iq)
         ints = tuple(int(v.p) * (den // q) for v, q in zip(params, iq))
     got = (den, ints, tuple(k for k, v in enumerate(ints) if v == 0))
-    _LAST_POINT[:] = [params, got]
+    _LAST_POINT[0] = (params, got)
     return got
 
 
@@ -237,11 +239,14 @@ def as_mpoly(rows: list[fmpq_poly]):
     return XY.from_dict({(i, j): c for j, row in enumerate(rows) for i, c in enumerate(row.coeffs()) if c != 0})
 
 
+_CONIC_EXPONENTS = ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))
+
+
 def es_mpolys(params):
     """ES = (p1, p2) at ``params`` as fmpq_mpoly in (x, y): :func:`~p3p_classify.table.polynomials.es_polynomials`,
-    built from :func:`es_in_y` (cheaper than evaluating each coefficient's fmpq_mpoly)."""
-    F1, F2 = es_in_y(params)
-    return as_mpoly(F1), as_mpoly(F2)
+    built from their conic coefficients (:func:`conic_at`; cheaper than evaluating each coefficient's fmpq_mpoly)."""
+    return tuple(XY.from_dict({e: c for e, c in zip(_CONIC_EXPONENTS, conic_at(name, params)) if c != 0})
+                 for name in ("p1", "p2"))
 
 
 _CONICS: dict = {}
