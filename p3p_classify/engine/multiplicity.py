@@ -67,14 +67,19 @@ def _monic_in_y(F) -> bool:
     return len(F) == 3 and F[2].degree() == 0
 
 
-def _from_resultant(F1, F2, points, which) -> list:
+def _from_resultant(params, points, which, factors=None) -> list:
     """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
-    docstring; ``points``: every solution); the others back."""
-    if _monic_in_y(F2):
-        F1, F2 = F2, F1
-    elif not _monic_in_y(F1):
-        return list(which)
-    _, sqf = resultant_y(F1, F2).factor_squarefree()
+    docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
+    factors with their multiplicities when already at hand (a set's f that is the resultant)."""
+    if conic_at("p1", params)[2] == 0 and conic_at("p2", params)[2] == 0:
+        return list(which)          # neither has a nonzero constant y^2 coefficient
+    if factors is not None:
+        sqf = [(fmpq_poly(f), m) for f, m in factors]
+    else:
+        F1, F2 = es_in_y(params)
+        if not _monic_in_y(F1):
+            F1, F2 = F2, F1
+        _, sqf = resultant_y(F1, F2).factor_squarefree()
     phis = [pt.phi for pt in points]
     left = []
     for pt in which:
@@ -112,11 +117,13 @@ def _sheared(P, t):
     return P.compose(u + t * y, y, ctx=_UY)
 
 
-def intersection_multiplicities(params, points) -> None:
+def intersection_multiplicities(params, points, resultant_factors=None) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
 
     All solutions rational: det J at each, exactly, and the resultant for the singular ones; otherwise
     the resultant first (one factorisation decides most), det J for what it leaves.  Then the shears.
+    ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
+    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them).
     """
     if not points:
         return
@@ -129,13 +136,11 @@ def intersection_multiplicities(params, points) -> None:
                 singular.append(pt)
         if not singular:
             return
-        F1, F2 = es_in_y(params)
-        left = _from_resultant(F1, F2, points, singular)
+        left = _from_resultant(params, points, singular, resultant_factors)
     else:
-        F1, F2 = es_in_y(params)
-        left = _from_resultant(F1, F2, points, points)
+        left = _from_resultant(params, points, points, resultant_factors)
         if left:
-            J = jacobian(F1, F2)
+            J = jacobian(*es_in_y(params))
             simple = [not pt.vanishes(J) for pt in left]
             for pt in left:
                 pt.multiplicity = 1

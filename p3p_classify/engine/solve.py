@@ -18,7 +18,7 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, univariate_at
+from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
@@ -270,10 +270,11 @@ def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
     return fmpq_poly(dense)
 
 
-def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], bool]:
+def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list[Point], bool]:
     """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve).
 
-    ``values``: the classifier's :class:`ConditionValues` at ``params``, if at hand.
+    ``values``: the classifier's :class:`ConditionValues` at ``params``, if at hand.  ``found``: a dict that
+    receives ``"resultant"``: the factorisation of the set's f when f is Res_y(p1, p2) (for the multiplicities).
     """
     fx, gy = ts.chain
     if fx == FREE:
@@ -284,6 +285,8 @@ def _solve_set(ts: TriangularSet, params, values=None) -> tuple[list[Point], boo
     if f.degree() <= 0:
         return [], False
     factors = [(primitive(f), 1)] if f.degree() == 1 else factor_over_q(f)     # a line is irreducible
+    if found is not None and is_es_resultant(fx):
+        found["resultant"] = factors
     if gy != FREE:
         cheaper = _cheaper_y(ts, params, values, factors)
         if cheaper is not None:
@@ -361,8 +364,9 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     """The general route: every applying set, exact factorisation, exact multiplicities."""
     collected, infinite = [], False
     values = cls.values if isinstance(cls.values, ConditionValues) else None
+    found: dict = {}
     for ts in cls.triangular_sets:
-        pts, curve = _solve_set(ts, params, values)
+        pts, curve = _solve_set(ts, params, values, found)
         collected.extend(pts)
         infinite |= curve
     points = _merge(collected)
@@ -377,7 +381,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
-        intersection_multiplicities(params, result.points)
+        intersection_multiplicities(params, result.points, found.get("resultant"))
     return result
 
 

@@ -23,7 +23,7 @@ from flint import fmpq_poly
 
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "es_in_y", "es_mpolys", "as_mpoly",
+__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "is_es_resultant", "es_in_y", "es_mpolys", "as_mpoly",
            "equivalent_y_equation", "integer_rows"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
@@ -268,3 +268,20 @@ def conic_at(name: str, params) -> tuple:
     f, where = got
     vals = f(*params)
     return tuple(vals[k] if k is not None else 0 for k in where)
+
+
+_RESULTANT: dict = {}
+
+
+def is_es_resultant(name: str) -> bool:
+    """Is the named table polynomial Res_y(p1, p2) (in the parameters and x; checked exactly, once)?  R is.
+
+    Where p1 or p2 keeps a nonzero y^2 coefficient the resultant specialises to a nonzero constant times the
+    resultant of the specialised p1, p2 (a Sylvester determinant of formal degrees 2, 2), so the factors of
+    such a set's f and their multiplicities are those of Res_y(p1, p2) at the point.
+    """
+    if name not in _RESULTANT:
+        from p3p_classify.table.text import flint_namespace
+        ns = flint_namespace()
+        _RESULTANT[name] = ns[name].degrees()[6] == 0 and ns[name] == ns["p1"].resultant(ns["p2"], "y")
+    return _RESULTANT[name]

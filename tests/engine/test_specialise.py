@@ -4,7 +4,8 @@ import random
 from flint import fmpq
 
 from p3p_classify.engine.classify import classify_point
-from p3p_classify.engine.specialise import conic_at, equivalent_y_equation, es_mpolys, in_y_at, named_coefficients
+from p3p_classify.engine.specialise import (conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
+                                            named_coefficients)
 from p3p_classify.research.strata import SAMPLERS
 from p3p_classify.table.decomposition import FREE, TABLE
 from p3p_classify.table.polynomials import compiled, es_polynomials
@@ -44,6 +45,7 @@ def test_conic_coefficients_and_the_readings_of_the_table():
     assert named_coefficients("L") is None
     assert equivalent_y_equation("R", "Y1") == ("b0", "L")        # as the fast path reads TS1
     assert equivalent_y_equation("R", "L") is None                 # L is small already
+    assert is_es_resultant("R") and not is_es_resultant("R8") and not is_es_resultant("cubic")
 
 
 def test_rational_x_on_a_quadratic_fibre_tells_the_two_y_apart_as_the_certified_selection(monkeypatch):
