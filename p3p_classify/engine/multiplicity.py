@@ -6,8 +6,10 @@
   above x_P.  The solutions above the conjugates of x_P are conjugate, so the same number k lies
   above each root of phi (k = the solutions with x a root of phi, over deg phi), each with
   I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
+  A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
 * The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
-  (at a rational solution, its exact value).
+  (at a rational solution, its exact value).  When every solution is rational this test comes first
+  and the resultant only serves the singular ones.
 * A sheared resultant for the singular solutions the first test leaves: with u = x - t y and p1
   monic in y after the shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) =
   c * prod (u - u_P)^(I_P) over the affine solutions P.  A shear t is accepted when the resultant
