@@ -1,30 +1,117 @@
 """Intersection multiplicities of p1 = p2 = 0 at isolated solutions, exactly.
 
-A solution is simple (multiplicity 1) exactly when the Jacobian of ES does not
-vanish there.  Otherwise the multiplicity is read off a sheared resultant: with
-u = x - t y and p1 monic in y after the shear (its y^2 coefficient is a nonzero
-constant), Res_y(p1, p2)(u) = c * prod (u - u_P)^(I_P) over the affine solutions P.
-A shear t is accepted when the resultant has as many distinct roots as ES has
-distinct solutions, so that no two solutions share u.
+* The unsheared resultant: where p1 or p2 has a nonzero constant y^2 coefficient (that is, unless
+  a = 1 and b = 0), rho(x) = Res_y(p1, p2) = c * prod (x - x_P)^(I_P) over the affine solutions P,
+  so the exponent m of the irreducible phi of x_P in rho is the sum of I_P over the solutions
+  above x_P.  The solutions above the conjugates of x_P are conjugate, so the same number k lies
+  above each root of phi (k = the solutions with x a root of phi, over deg phi), each with
+  I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
+  A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
+* The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
+  (at a rational solution, its exact value).  When every solution is rational this test comes first
+  and the resultant only serves the singular ones.
+* A sheared resultant for the singular solutions the first test leaves: with u = x - t y and p1
+  monic in y after the shear (its y^2 coefficient is a nonzero constant), Res_y(p1, p2)(u) =
+  c * prod (u - u_P)^(I_P) over the affine solutions P.  A shear t is accepted when the resultant
+  has as many distinct roots as ES has distinct solutions, so that no two solutions share u.
 """
 from __future__ import annotations
 
-from flint import fmpq_mpoly_ctx
+from flint import fmpq_mpoly_ctx, fmpq_poly
 
+from p3p_classify.engine.specialise import conic_at, es_in_y
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
-from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import in_y
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.table.polynomials import es_polynomials
 
-__all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian"]
+__all__ = ["intersection_multiplicities", "isolated_multiplicities", "jacobian", "resultant_y"]
 
 _UY = fmpq_mpoly_ctx.get(("u", "y"), "lex")
 
 
-def jacobian(P1, P2):
-    """det of the Jacobian of (P1, P2) with respect to (x, y), as a polynomial."""
-    return P1.derivative("x") * P2.derivative("y") - P1.derivative("y") * P2.derivative("x")
+def _conic(F) -> tuple:
+    """(A, B, C, D, E) of F = A x^2 + B x y + C y^2 + D x + E y + const, from its ``in_y`` form."""
+    if len(F) > 3 or any(c.degree() > 2 - j for j, c in enumerate(F)):
+        raise InternalError(f"not a conic: {F}")
+    row = list(F) + [fmpq_poly([0])] * (3 - len(F))
+    return row[0][2], row[1][1], row[2][0], row[0][1], row[1][0]
+
+
+def jacobian(F1, F2) -> list[fmpq_poly]:
+    """det of the Jacobian of the conics (F1, F2) with respect to (x, y), both in the ``in_y`` form
+    (coefficients in Q[x] of y^0, y^1, ...; see :mod:`p3p_classify.exact.bivariate`); the same form back.
+
+    With F = A x^2 + B x y + C y^2 + D x + E y + const: F_x = 2A x + B y + D, F_y = B x + 2C y + E,
+    and det J = F1_x F2_y - F1_y F2_x, expanded.
+    """
+    A1, B1, C1, D1, E1 = _conic(F1)
+    A2, B2, C2, D2, E2 = _conic(F2)
+    return [fmpq_poly([D1 * E2 - E1 * D2, 2 * (A1 * E2 - A2 * E1) + D1 * B2 - B1 * D2, 2 * (A1 * B2 - A2 * B1)]),
+            fmpq_poly([B1 * E2 - E1 * B2 + 2 * (C2 * D1 - C1 * D2), 4 * (A1 * C2 - A2 * C1)]),
+            fmpq_poly([2 * (B1 * C2 - B2 * C1)])]
+
+
+def resultant_y(F, G) -> fmpq_poly:
+    """Res_y(F, G) in Q[x] for F of y-degree 2 and G of y-degree at most 2 (``in_y`` forms), written out."""
+    f0, f1, f2 = F
+    if len(G) == 3:
+        g0, g1, g2 = G
+        return (f2 * g0 - f0 * g2) ** 2 - (f2 * g1 - f1 * g2) * (f1 * g0 - f0 * g1)
+    if len(G) == 2:
+        g0, g1 = G
+        return f2 * g0 * g0 - f1 * g0 * g1 + f0 * g1 * g1
+    return G[0] * G[0]
+
+
+def _monic_in_y(F) -> bool:
+    return len(F) == 3 and F[2].degree() == 0
+
+
+def _from_resultant(params, points, which, factors=None) -> list:
+    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
+    docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
+    factors with their multiplicities when already at hand (a set's f that is the resultant)."""
+    if conic_at("p1", params)[2] == 0 and conic_at("p2", params)[2] == 0:
+        return list(which)          # neither has a nonzero constant y^2 coefficient
+    if factors is not None:
+        sqf = [(fmpq_poly(f), m) for f, m in factors]
+    else:
+        F1, F2 = es_in_y(params)
+        if not _monic_in_y(F1):
+            F1, F2 = F2, F1
+        _, sqf = resultant_y(F1, F2).factor_squarefree()
+    phis = [pt.phi for pt in points]
+    left = []
+    for pt in which:
+        phi = pt.phi
+        m = next((k for f, k in sqf if f % phi == 0), None)
+        if m is None:           # no solution (a wrong table row); left to the general route, as before
+            left.append(pt)
+            continue
+        k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
+        if k == 1:
+            pt.multiplicity = m
+        elif k == m:
+            pt.multiplicity = 1
+        else:
+            left.append(pt)
+    return left
+
+
+def _rational(pt):
+    """(x, y) of a rational solution as fmpq, else None."""
+    x = pt.x.rational
+    return None if x is None or pt.y_of_x is None else (x, pt.y_of_x(x))
+
+
+def _jacobian_at(params, x, y):
+    """det J of ES (two conics) at the rational point (x, y), exactly."""
+    A1, B1, C1, D1, E1, _ = conic_at("p1", params)
+    A2, B2, C2, D2, E2, _ = conic_at("p2", params)
+    return ((2 * A1 * x + B1 * y + D1) * (B2 * x + 2 * C2 * y + E2)
+            - (B1 * x + 2 * C1 * y + E1) * (2 * A2 * x + B2 * y + D2))
 
 
 def _sheared(P, t):
@@ -32,15 +119,38 @@ def _sheared(P, t):
     return P.compose(u + t * y, y, ctx=_UY)
 
 
-def intersection_multiplicities(params, points) -> None:
-    """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions)."""
-    P1, P2 = es_polynomials(params)
-    J = in_y(jacobian(P1, P2))
-    singular = [pt for pt in points if pt.vanishes(J)]
-    for pt in points:
-        pt.multiplicity = 1
-    if not singular:
+def intersection_multiplicities(params, points, resultant_factors=None) -> None:
+    """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
+
+    All solutions rational: det J at each, exactly, and the resultant for the singular ones; otherwise
+    the resultant first (one factorisation decides most), det J for what it leaves.  Then the shears.
+    ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
+    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them).
+    """
+    if not points:
         return
+    rational = [_rational(pt) for pt in points]
+    if None not in rational:
+        singular = []
+        for pt, (x, y) in zip(points, rational):
+            pt.multiplicity = 1
+            if _jacobian_at(params, x, y) == 0:
+                singular.append(pt)
+        if not singular:
+            return
+        left = _from_resultant(params, points, singular, resultant_factors)
+    else:
+        left = _from_resultant(params, points, points, resultant_factors)
+        if left:
+            J = jacobian(*es_in_y(params))
+            simple = [not pt.vanishes(J) for pt in left]
+            for pt in left:
+                pt.multiplicity = 1
+            left = [pt for pt, s in zip(left, simple) if not s]
+    if not left:
+        return
+    singular = left
+    P1, P2 = es_polynomials(params)
     for t in (1, 2, -1, 3, -2, 5, 7, -3, 11, 13):
         S1, S2 = _sheared(P1, t), _sheared(P2, t)
         if S1.degrees()[1] < 2 or not _y2_constant(S1):
@@ -88,8 +198,9 @@ def _which_factor(sqf, pt, t) -> int:
 
 def isolated_multiplicities(params, points) -> None:
     """Set ``.multiplicity`` (= 1, verified by the Jacobian) on isolated solutions next to a curve."""
-    P1, P2 = es_polynomials(params)
-    J = in_y(jacobian(P1, P2))
+    if not points:
+        return
+    J = jacobian(*es_in_y(params))
     for pt in points:
         if pt.vanishes(J):
             raise InternalError(f"singular isolated solution next to a curve at {params} (proved impossible)")

@@ -18,15 +18,16 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
+from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
 from p3p_classify.errors import InputError, InternalError
-from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, roots_of, select_root
+from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
-from p3p_classify.table.polynomials import compiled, es_polynomials
+from p3p_classify.table.polynomials import condition_value, es_polynomials
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials", "CertifiedPoint", "Curve"]
 
@@ -174,65 +175,130 @@ def _compare_points(u: Point, v: Point) -> int:
 _sort_key = cmp_to_key(_compare_points)
 
 
-def _quadratic_roots(phi: fmpq_poly, coeffs, x, sets) -> list[Point]:
-    c0, c1, c2 = (c % phi for c in coeffs)
-    disc = (c1 * c1 - 4 * c2 * c0) % phi
-    inv2 = inverse_mod(2 * c2, phi)
-    if disc == 0:
-        return [Point(x, phi, y_of_x=(-c1 * inv2) % phi, sets=sets)]
-    # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
-    psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (c0, c1, c2)))]
+class _QuadraticFibre:
+    """The solutions above the roots of one irreducible phi of a set whose y-polynomial is quadratic:
+    c2 y^2 + c1 y + c0 over Q(x) = Q[x]/phi (what does not depend on the root is computed once)."""
 
-    def candidate(sign):
-        def enclosure(prec):
-            with precision(prec):
-                xb = x.ball(prec)
-                d = eval_q(disc, xb)
-                s = d.sqrt() if not d.real < 0 else (-d).sqrt() * acb(0, 1)
-                return (-eval_q(c1, xb) + sign * s) / (2 * eval_q(c2, xb))
-        return enclosure
+    def __init__(self, phi: fmpq_poly, coeffs):
+        self.phi = phi
+        c0, c1, c2 = (c % phi for c in coeffs)
+        self.c0, self.c1, self.c2 = c0, c1, c2
+        self.disc = (c1 * c1 - 4 * c2 * c0) % phi
+        self._double = None
+        self._psi_factors = None
+        if self.disc == 0:
+            self._double = (-c1 * inverse_mod(2 * c2, phi)) % phi
 
-    out = []
-    for sign in (1, -1):
-        y = select_root(psi_factors, candidate(sign))
-        out.append(Point(x, phi, quadratic=(c2, c1, c0), y=y, sets=sets))
-    return out
+    def roots(self, x, sets) -> list[Point]:
+        phi = self.phi
+        if self._double is not None:
+            return [Point(x, phi, y_of_x=self._double, sets=sets)]
+        if self._psi_factors is None:
+            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
+            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
+        c1, c2, disc = self.c1, self.c2, self.disc
+        if phi.degree() == 1:
+            got = self._rational_x(x, sets)
+            if got is not None:
+                return got
+
+        def candidate(sign):
+            def enclosure(prec):
+                with precision(prec):
+                    xb = x.ball(prec)
+                    d = eval_q(disc, xb)
+                    s = d.sqrt() if not d.real < 0 else (-d).sqrt() * acb(0, 1)
+                    return (-eval_q(c1, xb) + sign * s) / (2 * eval_q(c2, xb))
+            return enclosure
+
+        return [Point(x, phi, quadratic=(c2, c1, self.c0), y=select_root(self._psi_factors, candidate(sign)), sets=sets)
+                for sign in (1, -1)]
+
+    def _rational_x(self, x, sets) -> list[Point] | None:
+        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational: y = h(x)
+        with h constant.  Otherwise psi's two roots, told apart exactly: the +sqrt(disc) candidate is the larger
+        real root when c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign
+        of c2 (read off an isolating ball; None where the ball does not show it)."""
+        c2, c1, phi = self.c2[0], self.c1[0], self.phi
+        factors = self._psi_factors
+        if len(factors) == 2:
+            ys = [fmpq(-f[0], f[1]) for f in factors]
+            ys.sort(key=lambda v: -(2 * c2 * v + c1))       # 2 c2 y + c1 = +-sqrt(disc): the + one first
+            return [Point(x, phi, y_of_x=fmpq_poly([v]), sets=sets) for v in ys]
+        low, high = roots_of_irreducible(factors[0])
+        if self.disc[0] > 0:                                 # real: ascending from the isolation
+            plus, minus = (high, low) if c2 > 0 else (low, high)
+        else:
+            up = [z for z in (low, high) if z.current_ball().imag > 0]
+            if len(up) != 1:
+                return None
+            plus = up[0] if c2 > 0 else (low if up[0] is high else high)
+            minus = high if plus is low else low
+        quadratic = (self.c2, self.c1, self.c0)
+        return [Point(x, phi, quadratic=quadratic, y=y, sets=sets) for y in (plus, minus)]
 
 
 _XY_RES = fmpq_mpoly_ctx.get(("x", "Y"), "lex")
 
 
 def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
-    x, Y = _XY_RES.gens()
-    def lift(poly):
-        return sum((c * x ** i for i, c in enumerate(poly.coeffs()) if c != 0), _XY_RES.from_dict({}))
-    g = sum((lift(c) * Y ** j for j, c in enumerate(coeffs)), _XY_RES.from_dict({}))
-    res = lift(phi).resultant(g, "x")
-    dense = [fmpq(0)] * (res.degrees()[1] + 1)
+    """Res_x(phi(x), c2 Y^2 + c1 Y + c0) up to a nonzero constant factor (c_i reduced mod phi).
+
+    Only its roots matter (y is a root).  With phi of degree 1 or 2 it is the norm from Q(x) = Q[x]/phi of the
+    quadratic, written out: G(x0, Y) for phi = x - x0; g0^2 - s g0 g1 + t g1^2 for phi = x^2 + s x + t and
+    G = g1(Y) x + g0(Y).  Otherwise flint's bivariate resultant.
+    """
+    deg = phi.degree()
+    if deg == 1:
+        return fmpq_poly([c[0] for c in coeffs])
+    if deg == 2:
+        lc = phi[2]
+        s, t = phi[1] / lc, phi[0] / lc
+        g0, g1 = fmpq_poly([c[0] for c in coeffs]), fmpq_poly([c[1] for c in coeffs])
+        return g0 * g0 - s * g0 * g1 + t * g1 * g1
+    zero = fmpq(0)
+    rows = {}
+    for j, c in enumerate(coeffs):
+        for i, v in enumerate(c.coeffs()):
+            if v != zero:
+                rows[(i, j)] = v
+    g = _XY_RES.from_dict(rows)
+    res = _XY_RES.from_dict({(i, 0): v for i, v in enumerate(phi.coeffs()) if v != zero}).resultant(g, "x")
+    dense = [zero] * (res.degrees()[1] + 1)
     for (_, j), v in res.to_dict().items():
         dense[j] = v
     return fmpq_poly(dense)
 
 
-def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
-    """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve)."""
+def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list[Point], bool]:
+    """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve).
+
+    ``values``: the classifier's :class:`ConditionValues` at ``params``, if at hand.  ``found``: a dict that
+    receives ``"resultant"``: the factorisation of the set's f when f is Res_y(p1, p2) (for the multiplicities).
+    """
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
-    f = compiled(fx).specialise_univariate(params)
+    f = univariate_at(fx, params, values)
     if f == 0:
         return [], True
     if f.degree() <= 0:
         return [], False
+    factors = [(primitive(f), 1)] if f.degree() == 1 else factor_over_q(f)     # a line is irreducible
+    if found is not None and is_es_resultant(fx):
+        found["resultant"] = factors
+    if gy != FREE:
+        cheaper = _cheaper_y(ts, params, values, factors)
+        if cheaper is not None:
+            return cheaper, False
     points = []
     curve = False
-    g = compiled(gy).specialise_in_y(params) if gy != FREE else None
-    for factor, _ in factor_over_q(f):
-        phi = fmpq_poly(factor)
-        xs = roots_of(factor)
+    g = in_y_at(gy, params) if gy != FREE else None
+    for factor, _ in factors:
         if g is None:
             curve = True
             continue
+        phi = fmpq_poly(factor)
         d = len(g) - 1          # y-degree of the set's polynomial on this stratum
         init = g[d] % phi
         if init == 0:
@@ -241,14 +307,45 @@ def _solve_set(ts: TriangularSet, params) -> tuple[list[Point], bool]:
             continue           # the initial vanishes: these roots belong to other sets
         if d == 0:
             continue
-        for x in xs:
-            if d == 1:
-                points.append(Point(x, phi, y_of_x=(-g[0] * inverse_mod(g[1] % phi, phi)) % phi, sets=[ts.name]))
-            elif d == 2:
-                points.extend(_quadratic_roots(phi, g, x, [ts.name]))
+        if d > 2:
+            raise InternalError(f"{ts.name}: y-degree {d} is not supported")
+        if d == 1:
+            if phi.degree() == 1:           # x rational: y = -g0(x) / g1(x), a constant mod phi
+                x0 = fmpq(-phi[0], phi[1])
+                h = fmpq_poly([-g[0](x0) / init[0]])
             else:
-                raise InternalError(f"{ts.name}: y-degree {d} is not supported")
+                h = (-g[0] * inverse_mod(init, phi)) % phi
+            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
+        else:
+            quadratic = _QuadraticFibre(phi, g)
+            for x in roots_of_irreducible(factor):
+                points.extend(quadratic.roots(x, [ts.name]))
     return points, curve
+
+
+def _cheaper_y(ts: TriangularSet, params, values, factors) -> list[Point] | None:
+    """The points of a set whose large y-equation g = g1 y + g0 has a cheaper equivalent h
+    (:func:`~p3p_classify.engine.specialise.equivalent_y_equation`): where the named g1 is nonzero
+    and h1 is nonzero modulo every factor of f, y = -h0 / h1 is the y of g; otherwise None (use g)."""
+    fx, gy = ts.chain
+    eq = equivalent_y_equation(fx, gy)
+    if eq is None:
+        return None
+    init, name = eq
+    if (values.integer(init) if values is not None else condition_value(init, params)) == 0:
+        return None
+    h = in_y_at(name, params)
+    if len(h) != 2:
+        return None
+    phis = [fmpq_poly(factor) for factor, _ in factors]
+    inits = [h[1] % phi for phi in phis]
+    if any(c == 0 for c in inits):
+        return None
+    points = []
+    for (factor, _), phi, c in zip(factors, phis, inits):
+        y = (-h[0] * inverse_mod(c, phi)) % phi
+        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor))
+    return points
 
 
 def _merge(points: list[Point]) -> list[Point]:
@@ -266,22 +363,25 @@ def _merge(points: list[Point]) -> list[Point]:
 def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     """The general route: every applying set, exact factorisation, exact multiplicities."""
     collected, infinite = [], False
+    values = cls.values if isinstance(cls.values, ConditionValues) else None
+    found: dict = {}
     for ts in cls.triangular_sets:
-        pts, curve = _solve_set(ts, params)
+        pts, curve = _solve_set(ts, params, values, found)
         collected.extend(pts)
         infinite |= curve
     points = _merge(collected)
     result = SolveResult(params, cls, points, infinite)
     if infinite:
-        P1, P2 = es_polynomials(params)
+        P1, P2 = es_mpolys(params)
         factors = [f for f, _ in P1.gcd(P2).factor()[1]]
         result.curves = [Curve(f, curve_is_physical(f, params[2])) for f in factors]
-        curve_polys = [in_y(f) for f in factors]
-        result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
+        if points:
+            curve_polys = [in_y(f) for f in factors]
+            result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
-        intersection_multiplicities(params, result.points)
+        intersection_multiplicities(params, result.points, found.get("resultant"))
     return result
 
 

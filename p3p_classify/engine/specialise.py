@@ -1,0 +1,287 @@
+"""Table polynomials at one parameter point, in the ``in_y`` form (coefficients in Q[x] of y^0, y^1, ...).
+
+The engine's hot path specialises a few table polynomials per point.  Each larger one is compiled
+once into straight-line integer code (Horner's scheme in the parameters): with a common denominator ``den``
+of p, q, r, a, b and P = den p, ..., the coefficients of y^j, brought to one degree D_j in the
+parameters, are ``den^D_j`` times integers, and the row is ``fmpq_poly(integers, den^D_j)`` --
+exact, and several times faster than evaluating each coefficient's fmpq_mpoly (Y1 has 279
+terms).  At large heights the same code runs on flint integers, as the classifier's does
+(:class:`p3p_classify.table.polynomials.IntegerEvaluator`).  Small ones (:data:`FMPQ_UP_TO`) go
+through their compiled fmpq coefficient function.
+
+>>> from p3p_classify.table.polynomials import point
+>>> in_y_at("p2", point(0, 1, 0, 0, 0))          # b = 0: p2 = x^2 - q x + 1, free of y
+[x^2 + (-1)*x + 1]
+>>> in_y_at("p1", point(1, 2, 3, "1/2", 5))
+[(-1/2)*x^2 + 1, 3/2*x + (-1), 1/2]
+"""
+from __future__ import annotations
+
+from math import lcm as _lcm
+
+from flint import fmpq_poly
+
+from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
+
+__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "is_es_resultant", "es_in_y", "es_mpolys", "as_mpoly",
+           "equivalent_y_equation", "integer_rows"]
+
+#: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
+COMPILED_UP_TO = 50
+
+_VARS = ("P", "Q", "R", "A", "B", "d")
+
+
+def _horner(terms: dict, var: int = 0) -> str:
+    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme."""
+    if var == len(_VARS) or all(not any(e[var:]) for e in terms):
+        return str(sum(terms.values()))
+    groups: dict = {}
+    for e, c in terms.items():
+        groups.setdefault(e[var], {})[e] = c
+    ks = sorted(groups, reverse=True)
+    v = _VARS[var]
+
+    def power(k):
+        return v if k == 1 else f"{v}**{k}"
+    acc = _horner(groups[ks[0]], var + 1)
+    for prev, k in zip(ks, ks[1:]):
+        acc = f"({acc})*{power(prev - k)} + {_horner(groups[k], var + 1)}"
+    return f"({acc})*{power(ks[-1])}" if ks[-1] else acc
+
+
+def integer_rows(name: str, zero: tuple = ()):
+    """``(f, degrees)``: ``f(P, Q, R, A, B, d)`` is, for each y^j, the integers ``d^degrees[j]`` times the
+    coefficients (x^0 first) of the named polynomial at p = P/d, ..., b = B/d.  ``zero``: positions of the
+    parameters known to be 0 (their monomials are left out: a stratum's own, shorter code)."""
+    P = compiled(name)
+    rows: dict = {}
+    for i, j, c in P.terms:
+        terms = {tuple(e): int(v) for e, v in c.to_dict().items() if not any(e[k] for k in zero)}
+        if terms:
+            rows.setdefault(j, {})[i] = terms
+    codes, degrees = [], []
+    for j in range(P.degree_y + 1):
+        row = rows.get(j, {})
+        D = max((sum(e) for c in row.values() for e in c), default=0)
+        width = max(row, default=-1) + 1
+        entries = []
+        for i in range(width):
+            c = row.get(i)
+            entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
+        codes.append("(" + "".join(e + ", " for e in entries) + ")")
+        degrees.append(D)
+    source = f"lambda {', '.join(_VARS)}: ({''.join(c + ', ' for c in codes)})"
+    f = eval(compile(source, f"<integer rows of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
+    return f, tuple(degrees)
+
+
+_LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: the last point's, reused (one
+                                          # reference, read and replaced at once: safe across threads)
+
+
+def _integers(params):
+    last = _LAST_POINT[0]
+    if last[0] is params:
+        return last[1]
+    v0, v1, v2, v3, v4 = params
+    qs = (v0.q, v1.q, v2.q, v3.q, v4.q)
+    if sum(q.bit_length() for q in qs) >= FLINT_FROM_BITS:
+        den = qs[0].lcm(qs[1]).lcm(qs[2]).lcm(qs[3]).lcm(qs[4])
+        ints = tuple(v.p * (den // q) for v, q in zip(params, qs))
+    else:
+        iq = [int(q) for q in qs]
+        den = _lcm(*iq)
+        ints = tuple(int(v.p) * (den // q) for v, q in zip(params, iq))
+    got = (den, ints, tuple(k for k, v in enumerate(ints) if v == 0))
+    _LAST_POINT[0] = (params, got)
+    return got
+
+
+#: up to this many terms a polynomial is specialised by its compiled fmpq coefficient function
+#: (:func:`p3p_classify.table.polynomials.coefficient_function`: no integer conversion, cheaper for
+#: p1, p2, L, Q and the TS*x / TS*y lines); measured
+FMPQ_UP_TO = 16
+
+
+def _specialiser(name: str):
+    P = compiled(name)
+    if sum(len(c.to_dict()) for _, _, c in P.terms) <= FMPQ_UP_TO:
+        f, widths = coefficient_function(name)
+        cuts, start = [], 0
+        for w in widths:
+            cuts.append((start, start + w))
+            start += w
+
+        def at(params):
+            vals = f(*params)
+            return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
+        return at
+    compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
+
+    def at(params):
+        den, ints, zero = _integers(params)
+        got = compiled_for.get(zero)
+        if got is None:
+            got = compiled_for[zero] = integer_rows(name, zero)
+        f, degrees = got
+        return [fmpq_poly(list(r), den ** k) if r else fmpq_poly([0]) for r, k in zip(f(*ints, den), degrees)]
+    return at
+
+
+_SPECIALISERS: dict = {}
+_NAMED: dict = {}
+
+
+def named_coefficients(name: str):
+    """For a table polynomial whose every coefficient (of x^i y^j) is a named condition of the table (R: a0..a4),
+    ``[(j, [condition of x^0 y^j, x^1 y^j, ...])...]`` (checked once, exactly); else None.  The classifier has
+    already computed those values exactly (:class:`~p3p_classify.engine.classify.ConditionValues`)."""
+    if name not in _NAMED:
+        from p3p_classify.table.decomposition import CONDITIONS
+        from p3p_classify.table.text import FLINT_RING, flint_namespace
+        ns = flint_namespace()
+        groups: dict = {}
+        for e, c in ns[name].to_dict().items():
+            groups.setdefault(e[5:], {})[e[:5] + (0, 0)] = c
+        named = {}
+        for ij, d in groups.items():
+            c = FLINT_RING.from_dict(d)
+            named[ij] = next((n for n in CONDITIONS if ns[n] == c), None)
+        if None in named.values():
+            _NAMED[name] = None
+        else:
+            top = max(j for _, j in named)
+            _NAMED[name] = [(j, [named.get((i, j)) for i in range(1 + max((i for i, jj in named if jj == j), default=-1))])
+                            for j in range(top + 1)]
+    return _NAMED[name]
+
+
+def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
+    """The named table polynomial at ``params`` (a tuple of fmpq) as coefficients in Q[x] of y^0 .. y^d,
+    d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``).  ``values``: the classifier's
+    exact condition values at ``params``, if at hand (a polynomial of named coefficients is read from them)."""
+    named = named_coefficients(name) if values is not None else None
+    if named is not None:
+        zero = fmpq_poly([0])
+        rows = [fmpq_poly([values[n] if n is not None else 0 for n in row]) if row else zero for _, row in named]
+    else:
+        at = _SPECIALISERS.get(name)
+        if at is None:
+            at = _SPECIALISERS[name] = _specialiser(name)
+        rows = at(params)
+    while len(rows) > 1 and rows[-1] == 0:
+        rows.pop()
+    return rows
+
+
+def univariate_at(name: str, params, values=None) -> fmpq_poly:
+    """The named table polynomial at ``params`` as a polynomial in x; ValueError if y still occurs
+    (``values`` as in :func:`in_y_at`)."""
+    rows = in_y_at(name, params, values)
+    if len(rows) > 1:
+        raise ValueError(f"{name} depends on y at this point")
+    return rows[0]
+
+
+def es_in_y(params) -> tuple[list[fmpq_poly], list[fmpq_poly]]:
+    """ES = (p1, p2) at ``params`` in the ``in_y`` form (:func:`p3p_classify.table.polynomials.es_polynomials`
+    gives the same as fmpq_mpoly)."""
+    return in_y_at("p1", params), in_y_at("p2", params)
+
+
+# ---- a cheaper y-equation of the table for a set [f(x), g(x, y)] with g linear in y ----------------------
+
+_EQUIVALENT: dict = {}
+
+
+def equivalent_y_equation(f_name: str, g_name: str) -> tuple[str, str] | None:
+    """``(g1, h)`` for a large y-equation g = g1 y + g0 whose y-coefficient g1 is a named condition free of x:
+    h = h1 y + h0 is the table polynomial linear in y with the fewest terms such that h1 g - g1 h is a
+    multiple of f (checked exactly, once).  At a root x0 of f with g1 != 0 and h1(x0) != 0, g(x0, y) = 0
+    exactly when h(x0, y) = 0, so h gives the same y.  None when g is small or no such h is cheaper.
+
+    (The fast path reads the main branch the same way; on the present table Y1 -> L for f = R.)
+    """
+    key = (f_name, g_name)
+    if key not in _EQUIVALENT:
+        _EQUIVALENT[key] = _find_equivalent(f_name, g_name)
+    return _EQUIVALENT[key]
+
+
+def _find_equivalent(f_name: str, g_name: str):
+    from p3p_classify.table.decomposition import CONDITIONS, POLYNOMIALS
+    from p3p_classify.table.text import FLINT_RING, flint_namespace
+    x, y = 5, 6                     # positions of x and y in FLINT_RING's exponents
+    ns = flint_namespace()
+    f, g = ns[f_name], ns[g_name]
+    if len(g.to_dict()) <= COMPILED_UP_TO or g.degrees()[y] != 1 or f.degrees()[y] != 0:
+        return None
+
+    def part(P, k):
+        return FLINT_RING.from_dict({e[:y] + (0,) + e[y + 1:]: c for e, c in P.to_dict().items() if e[y] == k})
+    g1 = part(g, 1)
+    init = next((n for n in CONDITIONS if ns[n] == g1), None) if g1.degrees()[x] == 0 else None
+    if init is None:
+        return None
+    best = None
+    for name in POLYNOMIALS:
+        h = ns[name]
+        if h.degrees()[y] != 1 or len(h.to_dict()) >= len(ns[best or g_name].to_dict()):
+            continue
+        if divmod(part(h, 1) * g - g1 * h, f)[1] == 0:
+            best = name
+    return None if best is None else (init, best)
+
+
+def as_mpoly(rows: list[fmpq_poly]):
+    """A polynomial in the ``in_y`` form as an fmpq_mpoly over :data:`p3p_classify.table.polynomials.XY`."""
+    return XY.from_dict({(i, j): c for j, row in enumerate(rows) for i, c in enumerate(row.coeffs()) if c != 0})
+
+
+_CONIC_EXPONENTS = ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))
+
+
+def es_mpolys(params):
+    """ES = (p1, p2) at ``params`` as fmpq_mpoly in (x, y): :func:`~p3p_classify.table.polynomials.es_polynomials`,
+    built from their conic coefficients (:func:`conic_at`; cheaper than evaluating each coefficient's fmpq_mpoly)."""
+    return tuple(XY.from_dict({e: c for e, c in zip(_CONIC_EXPONENTS, conic_at(name, params)) if c != 0})
+                 for name in ("p1", "p2"))
+
+
+_CONICS: dict = {}
+
+
+def conic_at(name: str, params) -> tuple:
+    """(A, B, C, D, E, F) of a table polynomial of total degree <= 2 at ``params``:
+    A x^2 + B x y + C y^2 + D x + E y + F (its compiled coefficient function; no polynomials built)."""
+    got = _CONICS.get(name)
+    if got is None:
+        f, widths = coefficient_function(name)
+        if any(w > 3 - j for j, w in enumerate(widths)) or len(widths) > 3:
+            raise ValueError(f"{name} is not a conic")
+        start = [sum(widths[:j]) for j in range(len(widths))]
+
+        def index(i, j):
+            return start[j] + i if j < len(widths) and i < widths[j] else None
+        got = _CONICS[name] = (f, tuple(index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))))
+    f, where = got
+    vals = f(*params)
+    return tuple(vals[k] if k is not None else 0 for k in where)
+
+
+_RESULTANT: dict = {}
+
+
+def is_es_resultant(name: str) -> bool:
+    """Is the named table polynomial Res_y(p1, p2) (in the parameters and x; checked exactly, once)?  R is.
+
+    Where p1 or p2 keeps a nonzero y^2 coefficient the resultant specialises to a nonzero constant times the
+    resultant of the specialised p1, p2 (a Sylvester determinant of formal degrees 2, 2), so the factors of
+    such a set's f and their multiplicities are those of Res_y(p1, p2) at the point.
+    """
+    if name not in _RESULTANT:
+        from p3p_classify.table.text import flint_namespace
+        ns = flint_namespace()
+        _RESULTANT[name] = ns[name].degrees()[6] == 0 and ns[name] == ns["p1"].resultant(ns["p2"], "y")
+    return _RESULTANT[name]
