@@ -23,7 +23,7 @@ from __future__ import annotations
 import math as _math
 from functools import lru_cache
 
-from flint import acb, acb_poly, arb, arb_poly, fmpq_poly, fmpz_poly
+from flint import acb, acb_poly, arb, arb_poly, ctx, fmpq_poly, fmpz_poly
 
 from p3p_classify.exact.precision import BASE_PREC, precision
 
@@ -219,12 +219,20 @@ def exact_ball_polynomials(coeffs: tuple):
 
     The derivative is formed in integers: ``arb_poly.derivative`` rounds its coefficients to the
     working precision, and a rounded f' turns Newton's quadratic convergence into a linear one
-    (about 53 bits a step at flint's default precision, for 500-bit coefficients).
+    (about 53 bits a step at flint's default precision, for 500-bit coefficients).  Both are
+    converted from flint integer polynomials at a precision that holds every coefficient exactly.
     """
-    n = len(coeffs) - 1
-    f = arb_poly([arb(c) for c in reversed(coeffs)])          # arb(int) is exact at any precision
-    df = arb_poly([arb(coeffs[n - 1 - k] * (k + 1)) for k in range(n)])   # x^k: (k + 1) * coeff of x^(k+1)
-    return f, df
+    f = fmpz_poly(list(reversed(coeffs)))
+    df = f.derivative()
+    bits = max(f.height_bits(), df.height_bits())     # a b-bit integer is exact at b bits
+    old = ctx.prec
+    if bits <= old:
+        return arb_poly(f), arb_poly(df)
+    ctx.prec = bits                       # arb_poly(fmpz_poly) rounds to ctx.prec: make it exact
+    try:
+        return arb_poly(f), arb_poly(df)
+    finally:
+        ctx.prec = old
 
 
 class BallPolynomial:

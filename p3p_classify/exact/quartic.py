@@ -37,33 +37,43 @@ def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
     coefficients of huge inputs have 10^5 bits), with Python ints otherwise (cheaper for small
     ones); returned as a Python int.
     """
-    a, b, c, d, e = _integers(a, b, c, d, e)
-    i = 12 * a * e - 3 * b * d + c * c
-    j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
-    return int((4 * i * i * i - j * j) // 27)
+    return int(_twenty_seven_disc(*_integers((a, b, c, d, e)))[0] // 27)
+
+
+def _twenty_seven_disc(a, b, c, d, e) -> tuple:
+    """(27 disc = 4 I^3 - J^2, a e, b d, c^2, b^2) for integers a..e of one representation
+    (the products come along for :func:`real_root_count`)."""
+    ae, bd, cc, bb = a * e, b * d, c * c, b * b
+    i = 12 * ae - 3 * bd + cc
+    j = c * (72 * ae + 9 * bd - 2 * cc) - 27 * (a * d * d + e * bb)
+    return 4 * i * i * i - j * j, ae, bd, cc, bb
 
 
 _SMALL = 1 << 2048      # below this size Python's integer products beat the conversion to fmpz
 
 
-def _integers(*values) -> tuple:
+def _integers(values: tuple) -> tuple:
     """The exact integers ``values`` in the faster representation for products: Python ints when
     all are small, flint integers otherwise (both exact; only the speed differs)."""
-    if all(-_SMALL < v < _SMALL for v in values):
-        return tuple(int(v) for v in values)
-    return tuple(fmpz(v) for v in values)
+    if -_SMALL < min(values) and max(values) < _SMALL:
+        return tuple(map(int, values))
+    return tuple(map(fmpz, values))
 
 
 def real_root_count(a: int, b: int, c: int, d: int, e: int):
-    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided."""
-    disc = quartic_discriminant(a, b, c, d, e)
+    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided.
+
+    sign(disc) = (-1)^(number of conjugate pairs); for disc > 0, P = 8 a c - 3 b^2 and
+    D = 64 a^3 e - 16 a^2 c^2 + 16 a b^2 c - 16 a^2 b d - 3 b^4 tell four real roots from none.
+    """
+    a, b, c, d, e = _integers((a, b, c, d, e))
+    disc, ae, bd, cc, bb = _twenty_seven_disc(a, b, c, d, e)
     if disc == 0:
         return None
     if disc < 0:
         return 2
-    a, b, c, d, e = _integers(a, b, c, d, e)
-    P = 8 * a * c - 3 * b * b
-    D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
+    P = 8 * a * c - 3 * bb
+    D = 16 * a * (a * (4 * ae - cc - bd) + bb * c) - 3 * bb * bb
     if P > 0 or D > 0:
         return 0
     if P < 0 and D < 0:
@@ -327,17 +337,21 @@ class CertifiedRoot(AlgebraicNumber):
         if n is None:                          # still undecided: compare the rational roots of F exactly
             f = self._linear_factor(_factors_of(coeffs))
             return None if f is None else fmpq(-f[0], f[1])
-        total, lead_power = fmpz(0), fmpz(1)   # lead^k * F(n / lead), exactly (homogeneous Horner, flint integers)
-        for c in coeffs:
-            total = total * n + c * lead_power
-            lead_power *= lead
+        # lead^k * F(n / lead), exactly (homogeneous Horner); |n| <= |lead| + max |c|, so n is as small
+        # as the coefficients and the products run in their representation (see _integers)
+        *ints, m = _integers(coeffs + (int(n),))
+        total, lead_power = 0, 1
+        for c in ints:
+            total = total * m + c * lead_power
+            lead_power *= ints[0]
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
-        cand = fmpq(n, lead)                   # a root of F; it is x iff it lies in x's isolating interval
+        la = self._lead if self._lead is not None else arb(lead)      # exact
+        cand = fmpq(n, la.unique_fmpz())       # a root of F; it is x iff it lies in x's isolating interval
         old = ctx.prec
         ctx.prec = self._prec + 16
         try:                                   # a ball around cand decides the usual case ...
-            around = arb(n) / arb(lead)
+            around = arb(n) / la
             if not around.overlaps(self._isolating):
                 return None
             if self._isolating.contains(around):
