@@ -24,26 +24,33 @@ __all__ = ["ball_to_decimal", "rational_digits", "round_to_digits", "format_deci
 
 _LOG10_2 = log10(2)
 
+#: operands up to about this many bits are rounded in Python ints (cheaper than flint's for small
+#: numbers, and no conversion), larger ones in flint's fmpz (fast products and divisions)
+_SMALL_BITS = 4096
 
-def _log10(n: fmpz) -> float:
-    """log10 of a positive integer (float; accurate to about 1e-12 relative, any size)."""
+
+def _log10(n) -> float:
+    """log10 of a positive integer (int or fmpz; float, accurate to about 1e-12 relative, any size)."""
     k = n.bit_length()
     if k <= 60:
         return log10(int(n))
     return log10(int(n >> (k - 60))) + (k - 60) * _LOG10_2
 
 
-def _divide_rounded(num: fmpz, den: fmpz, shift: int):
-    """(round_half_even(num / (den * 2^shift)), exact?) for num >= 0, den > 0, shift >= 0."""
+def _divide_rounded(num, den, shift: int):
+    """(round_half_even(num / (den * 2^shift)), exact?) for num >= 0, den > 0, shift >= 0 (one integer type)."""
     if shift:
-        q = num >> shift if den == 1 else num // (den << shift)
-        r = num - ((q << shift) if den == 1 else q * (den << shift))
         d = den << shift
+        if den == 1:
+            q = num >> shift
+            r = num - (q << shift)
+        else:
+            q, r = divmod(num, d)
     else:
         q, r = divmod(num, den)
         d = den
-    twice = 2 * r
-    if twice > d or (twice == d and q % 2 == 1):
+    twice = r + r
+    if twice > d or (twice == d and q & 1):
         q += 1
     return q, r == 0
 
@@ -51,21 +58,25 @@ def _divide_rounded(num: fmpz, den: fmpz, shift: int):
 def round_to_digits(num, den, digits: int, two_exp: int = 0):
     """The value v = num / den * 2^two_exp (num, den > 0 integers) rounded half-even to ``digits``
     significant digits: (N, E, exact) with 10^(digits-1) <= N < 10^digits, N * 10^E the rounded
-    value, and exact telling whether it equals v.
+    value, and exact telling whether it equals v.  N has the integer type of the computation
+    (Python int for small operands, fmpz for large ones; both exact).
 
     >>> round_to_digits(2, 3, 4)
     (6667, -4, False)
     """
-    num, den = fmpz(num), fmpz(den)
+    if num.bit_length() + den.bit_length() + abs(two_exp) + 4 * digits <= _SMALL_BITS:
+        num, den, ten = int(num), int(den), _int_power_of_ten
+    else:
+        num, den, ten = fmpz(num), fmpz(den), _power_of_ten
     if two_exp > 0:
         num, shift = num << two_exp, 0
     else:
         shift = -two_exp
     # first guess of the exponent (off by one at most); the loop corrects it
-    E = floor(_log10(num) - _log10(den) - shift * _LOG10_2) - digits + 1
-    low, high = _power_of_ten(digits - 1), _power_of_ten(digits)
+    E = floor(_log10(num) - (_log10(den) if den != 1 else 0.0) - shift * _LOG10_2) - digits + 1
+    low, high = ten(digits - 1), ten(digits)
     while True:
-        N, exact = _scaled(num, den, shift, E)
+        N, exact = _divide_rounded(num * ten(-E), den, shift) if E <= 0 else _divide_rounded(num, den * ten(E), shift)
         if N >= high:
             E += 1
         elif N < low:
@@ -73,20 +84,16 @@ def round_to_digits(num, den, digits: int, two_exp: int = 0):
         else:
             break
     if N == low:              # 10^(digits-1) may be v rounded up one exponent too coarse (0.00999.. -> 0.0100)
-        finer, finer_exact = _scaled(num, den, shift, E - 1)
+        E1 = E - 1
+        finer, finer_exact = (_divide_rounded(num * ten(-E1), den, shift) if E1 <= 0
+                              else _divide_rounded(num, den * ten(E1), shift))
         if finer < high:
-            return finer, E - 1, finer_exact
+            return finer, E1, finer_exact
     return N, E, exact
 
 
-def _scaled(num: fmpz, den: fmpz, shift: int, E: int):
-    """round_half_even(num / den * 2^-shift / 10^E) and whether it is exact."""
-    if E <= 0:
-        return _divide_rounded(num * _power_of_ten(-E), den, shift)
-    return _divide_rounded(num, den * _power_of_ten(E), shift)
-
-
 _POWERS_OF_TEN: dict = {}
+_INT_POWERS_OF_TEN: dict = {}
 _CACHED_POWERS = 4096       # exponents kept (the digit counts and exponents of everyday output)
 
 
@@ -97,6 +104,14 @@ def _power_of_ten(k: int) -> fmpz:
         p = fmpz(10) ** k
         if k < _CACHED_POWERS:
             _POWERS_OF_TEN[k] = p
+    return p
+
+
+def _int_power_of_ten(k: int) -> int:
+    """10^k as a Python int, remembered (only small k come here: see :data:`_SMALL_BITS`)."""
+    p = _INT_POWERS_OF_TEN.get(k)
+    if p is None:
+        p = _INT_POWERS_OF_TEN[k] = 10 ** k
     return p
 
 
