@@ -14,13 +14,15 @@ even): plain notation unless the decimal exponent reaches 25 in size, then ``1.2
 """
 from __future__ import annotations
 
+from decimal import MAX_EMAX, MIN_EMIN, ROUND_HALF_EVEN, Context, Decimal
 from math import floor, log10
 
 from flint import arb, fmpq, fmpz
 
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, working_precision
 
-__all__ = ["ball_to_decimal", "rational_digits", "round_to_digits", "format_decimal", "digits_of_balls"]
+__all__ = ["ball_to_decimal", "rational_digits", "rational_digits_by_integers", "round_to_digits", "format_decimal",
+           "digits_of_balls"]
 
 _LOG10_2 = log10(2)
 
@@ -153,16 +155,47 @@ def ball_to_decimal(x: arb, digits: int) -> str:
 def rational_digits(q, digits: int) -> str:
     """An exact rational rounded (half-even) to ``digits`` significant digits, formatted as
     :func:`ball_to_decimal` formats; an exactly representable value is shown without padding
-    (1/4 -> 0.25), as ``decimal`` shows an exact quotient of two integers."""
-    q = fmpq(q)
-    if q == 0:
+    (1/4 -> 0.25), as ``decimal`` shows an exact quotient of two integers.
+
+    Small operands go through the ``decimal`` module itself (one correctly rounded division in C,
+    the text this function is specified to print); large ones through :func:`round_to_digits`,
+    whose cost stays near-linear where ``decimal``'s conversions of huge integers do not.
+    """
+    if type(q) is not fmpq:
+        q = fmpq(q)
+    p, d = int(q.p), int(q.q)
+    if p == 0:
         return "0"
+    if p.bit_length() + d.bit_length() + 4 * digits <= _SMALL_BITS:
+        value = _decimal_context(digits).divide(Decimal(p), Decimal(d))
+        if -25 < value.adjusted() < 25:
+            return format(value, "f")            # plain notation (independent of any decimal context)
+        negative, coefficient, exponent = value.as_tuple()
+        return format_decimal(bool(negative), "".join(map(str, coefficient)), exponent)
+    return rational_digits_by_integers(q, digits)
+
+
+def rational_digits_by_integers(q: fmpq, digits: int) -> str:
+    """:func:`rational_digits` of a nonzero ``q`` by integer rounding (:func:`round_to_digits`), any size."""
     N, E, exact = round_to_digits(abs(q.p), q.q, digits)
     text = str(N)
     if exact and E < 0:               # an exact quotient keeps the exponent closest to 0
         strip = min(len(text) - len(text.rstrip("0")), -E)
         text, E = text[:len(text) - strip], E + strip
     return format_decimal(q < 0, text, E)
+
+
+_CONTEXTS: dict = {}
+
+
+def _decimal_context(digits: int) -> Context:
+    """A ``decimal`` context rounding half-even to ``digits`` significant digits (made once per count)."""
+    c = _CONTEXTS.get(digits)
+    if c is None:
+        # every field given: nothing is taken from decimal.DefaultContext, which a program may change
+        c = _CONTEXTS[digits] = Context(prec=digits, rounding=ROUND_HALF_EVEN, Emin=MIN_EMIN, Emax=MAX_EMAX,
+                                        capitals=1, clamp=0, flags=[], traps=[])
+    return c
 
 
 def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = "a decimal expansion") -> str:

@@ -53,10 +53,10 @@ _SMALL = 1 << 2048      # below this size Python's integer products beat the con
 
 
 def _integers(values: tuple) -> tuple:
-    """The exact integers ``values`` in the faster representation for products: Python ints when
-    all are small, flint integers otherwise (both exact; only the speed differs)."""
+    """The exact integers ``values`` in a fast representation for products: as given when all are
+    small (the engine passes Python ints), flint integers otherwise (only the speed differs)."""
     if -_SMALL < min(values) and max(values) < _SMALL:
-        return tuple(map(int, values))
+        return values
     return tuple(map(fmpz, values))
 
 
@@ -240,6 +240,13 @@ def _certify_seeds(F: BallPolynomial, fl, approx, want):
     return out
 
 
+def _integer_in(t: arb):
+    """The integer in the ball ``t`` if it holds exactly one, False if it holds none, else None."""
+    if not t.contains_integer():
+        return False
+    return t.unique_fmpz()
+
+
 @lru_cache(maxsize=1024)
 def _factors_of(coeffs: tuple) -> tuple:
     """Irreducible factors over Q of the integer polynomial ``coeffs`` (highest degree first)."""
@@ -324,54 +331,59 @@ class CertifiedRoot(AlgebraicNumber):
 
     def _find_rational(self):
         coeffs, lead = self._coeffs, self._coeffs[0]
-        n = self._lead_times_x(self._ball.real, self._prec)
-        if n is None:                          # the ball is too wide: one refinement to the bits it needs
-            m, e = self._ball.real.mid().man_exp()
-            need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
+        la = self._lead if self._lead is not None else arb(lead)         # exact
+        old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
+        ctx.prec = self._prec + 16
+        try:
+            n = _integer_in(self._ball.real * la)
+            if n is not None:
+                return None if n is False else self._root_at(n, la)
+        finally:
+            ctx.prec = old
+        # the ball is too wide: one refinement to the bits it needs
+        m, e = self._ball.real.mid().man_exp()
+        need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
+        try:
+            x = self.real_ball(need)
+        except PrecisionError:         # beyond a service's precision cap: the exact route needs none
+            x = None
+        if x is not None:
+            old = ctx.prec
+            ctx.prec = need + 16
             try:
-                n = self._lead_times_x(self.real_ball(need), need)
-            except PrecisionError:             # beyond a service's precision cap: the exact route needs none
-                n = None
-        if n is False:
-            return None                        # lead * x is not an integer: x is irrational
-        if n is None:                          # still undecided: compare the rational roots of F exactly
-            f = self._linear_factor(_factors_of(coeffs))
-            return None if f is None else fmpq(-f[0], f[1])
-        # lead^k * F(n / lead), exactly (homogeneous Horner); |n| <= |lead| + max |c|, so n is as small
-        # as the coefficients and the products run in their representation (see _integers)
-        *ints, m = _integers(coeffs + (int(n),))
-        total, lead_power = 0, 1
-        for c in ints:
+                n = _integer_in(x * la)
+                if n is not None:
+                    return None if n is False else self._root_at(n, la)
+            finally:
+                ctx.prec = old
+        f = self._linear_factor(_factors_of(coeffs))     # still undecided: the rational roots of F, exactly
+        return None if f is None else fmpq(-f[0], f[1])
+
+    def _root_at(self, n: fmpz, la: arb):
+        """n / lead if it is a root of F lying in this root's isolating interval (so is this root), else
+        None (run at a working precision of at least the root's precision + 16 bits)."""
+        coeffs, lead = self._coeffs, self._coeffs[0]
+        m = int(n)
+        # lead^k * F(n / lead), exactly (homogeneous Horner).  With lead and n small every product has
+        # a small factor, so Python ints are cheapest; otherwise flint integers (fast big products)
+        if -_SMALL < lead < _SMALL and -_SMALL < m < _SMALL:
+            total, lead_power = 0, 1
+        else:
+            coeffs, lead, m = tuple(map(fmpz, coeffs)), fmpz(lead), n
+            total, lead_power = fmpz(0), fmpz(1)
+        for c in coeffs:
             total = total * m + c * lead_power
-            lead_power *= ints[0]
+            lead_power *= lead
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
-        la = self._lead if self._lead is not None else arb(lead)      # exact
         cand = fmpq(n, la.unique_fmpz())       # a root of F; it is x iff it lies in x's isolating interval
-        old = ctx.prec
-        ctx.prec = self._prec + 16
-        try:                                   # a ball around cand decides the usual case ...
-            around = arb(n) / la
-            if not around.overlaps(self._isolating):
-                return None
-            if self._isolating.contains(around):
-                return cand
-        finally:
-            ctx.prec = old
+        around = arb(n) / la                   # a ball around cand decides the usual case ...
+        if not around.overlaps(self._isolating):
+            return None
+        if self._isolating.contains(around):
+            return cand
         lo, hi = arb_interval(self._isolating)  # ... the exact endpoints the rest
         return cand if lo <= cand <= hi else None
-
-    def _lead_times_x(self, x: arb, prec: int):
-        """The integer lead * x if the ball ``x`` proposes one, False if it excludes every integer, else None."""
-        old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
-        ctx.prec = prec + 16
-        try:
-            t = x * (self._lead if self._lead is not None else arb(self._coeffs[0]))
-            if not t.contains_integer():
-                return False
-            return t.unique_fmpz()
-        finally:
-            ctx.prec = old
 
     def ball(self, prec: int = BASE_PREC) -> acb:
         """An enclosure with about ``prec`` bits of accuracy (refined by certified Newton steps)."""

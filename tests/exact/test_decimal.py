@@ -6,7 +6,8 @@ from decimal import Context, Decimal
 
 from flint import arb, fmpq, fmpz
 
-from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, format_decimal, rational_digits
+from p3p_classify.exact.decimal import (ball_to_decimal, digits_of_balls, format_decimal, rational_digits,
+                                        rational_digits_by_integers)
 from p3p_classify.exact.precision import precision
 
 
@@ -38,6 +39,8 @@ def test_agrees_with_the_decimal_module_on_random_values():
             p, q = rng.choice([1, -1]) * 10 ** rng.randrange(60) - rng.choice([0, 1]), 10 ** rng.randrange(60)
         v = fmpq(p, q)
         assert rational_digits(v, digits) == _decimal_rational(v, digits), (p, q, digits)
+        if v != 0:      # small values take the decimal module's route: check the integer route on them too
+            assert rational_digits_by_integers(v, digits) == _decimal_rational(v, digits), (p, q, digits)
         with precision(rng.choice([20, 53, 200])):
             x = arb(p) / q * arb(2) ** rng.randrange(-300, 300)
         assert ball_to_decimal(x, digits) == _decimal_ball(x, digits), (str(x), digits)
@@ -69,6 +72,14 @@ def test_huge_rationals_are_rounded_exactly():
     big = fmpq(3 ** 20000 + 1, 7 ** 9000)
     assert rational_digits(big, 40) == _decimal_rational(big, 40)
     assert rational_digits(fmpq(1, 3), 10 ** 5) == "0." + "3" * 10 ** 5
+
+
+def test_a_program_s_decimal_context_changes_no_digits():
+    from decimal import ROUND_DOWN, Inexact, localcontext
+    with localcontext() as c:
+        c.prec, c.rounding, c.capitals, c.traps[Inexact] = 2, ROUND_DOWN, 0, True
+        assert rational_digits(fmpq(10) ** 40 / 3, 30) == "3.33333333333333333333333333333E+39"
+        assert rational_digits(fmpq(2, 3), 5) == "0.66667"
 
 
 def test_digits_of_balls_refines_until_accurate():
