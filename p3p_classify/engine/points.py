@@ -325,5 +325,8 @@ class CertifiedPoint(Point):
         yr = self.y_rational()
         if yr is not None:
             return xs, rational_digits(yr, n)
-        return xs, digits_of_balls(lambda prec: self.balls(prec)[1].real, n, start=self._yball[0],
-                                   what=f"{n} digits of a solution")
+        prec, yb = self._yball
+        return xs, digits_of_balls(self._y_real_ball, n, start=prec, what=f"{n} digits of a solution", first=yb.real)
+
+    def _y_real_ball(self, prec: int):
+        return self.balls(prec)[1].real

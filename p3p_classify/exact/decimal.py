@@ -67,18 +67,22 @@ def round_to_digits(num, den, digits: int, two_exp: int = 0):
     (6667, -4, False)
     """
     if num.bit_length() + den.bit_length() + abs(two_exp) + 4 * digits <= _SMALL_BITS:
-        num, den, ten = int(num), int(den), _int_power_of_ten
+        num, den, ten = int(num), int(den), _INT_POWERS
+        lg = log10(num) - log10(den)           # (math.log10 takes Python ints of any size)
     else:
-        num, den, ten = fmpz(num), fmpz(den), _power_of_ten
+        num, den, ten = fmpz(num), fmpz(den), _FMPZ_POWERS
+        lg = _log10(num) - _log10(den)
     if two_exp > 0:
         num, shift = num << two_exp, 0
+        lg += two_exp * _LOG10_2
     else:
         shift = -two_exp
+        lg -= shift * _LOG10_2
     # first guess of the exponent (off by one at most); the loop corrects it
-    E = floor(_log10(num) - (_log10(den) if den != 1 else 0.0) - shift * _LOG10_2) - digits + 1
-    low, high = ten(digits - 1), ten(digits)
+    E = floor(lg) - digits + 1
+    low, high = ten[digits - 1], ten[digits]
     while True:
-        N, exact = _divide_rounded(num * ten(-E), den, shift) if E <= 0 else _divide_rounded(num, den * ten(E), shift)
+        N, exact = _divide_rounded(num * ten[-E], den, shift) if E <= 0 else _divide_rounded(num, den * ten[E], shift)
         if N >= high:
             E += 1
         elif N < low:
@@ -87,34 +91,31 @@ def round_to_digits(num, den, digits: int, two_exp: int = 0):
             break
     if N == low:              # 10^(digits-1) may be v rounded up one exponent too coarse (0.00999.. -> 0.0100)
         E1 = E - 1
-        finer, finer_exact = (_divide_rounded(num * ten(-E1), den, shift) if E1 <= 0
-                              else _divide_rounded(num, den * ten(E1), shift))
+        finer, finer_exact = (_divide_rounded(num * ten[-E1], den, shift) if E1 <= 0
+                              else _divide_rounded(num, den * ten[E1], shift))
         if finer < high:
             return finer, E1, finer_exact
     return N, E, exact
 
 
-_POWERS_OF_TEN: dict = {}
-_INT_POWERS_OF_TEN: dict = {}
+class _PowersOfTen(dict):
+    """``powers[k]`` is 10^k (Python int or fmpz: ``kind``), remembered for k below ``keep``
+    (every number printed needs two or three of them)."""
+
+    def __init__(self, kind, keep: int):
+        super().__init__()
+        self.kind, self.keep = kind, keep
+
+    def __missing__(self, k: int):
+        p = self.kind(10) ** k
+        if k < self.keep:
+            self[k] = p
+        return p
+
+
 _CACHED_POWERS = 4096       # exponents kept (the digit counts and exponents of everyday output)
-
-
-def _power_of_ten(k: int) -> fmpz:
-    """10^k as an fmpz, remembered for small k (every number printed needs two or three of them)."""
-    p = _POWERS_OF_TEN.get(k)
-    if p is None:
-        p = fmpz(10) ** k
-        if k < _CACHED_POWERS:
-            _POWERS_OF_TEN[k] = p
-    return p
-
-
-def _int_power_of_ten(k: int) -> int:
-    """10^k as a Python int, remembered (only small k come here: see :data:`_SMALL_BITS`)."""
-    p = _INT_POWERS_OF_TEN.get(k)
-    if p is None:
-        p = _INT_POWERS_OF_TEN[k] = 10 ** k
-    return p
+_FMPZ_POWERS = _PowersOfTen(fmpz, _CACHED_POWERS)
+_INT_POWERS = _PowersOfTen(int, _CACHED_POWERS)     # (only small k come here: see _SMALL_BITS)
 
 
 def format_decimal(negative: bool, coefficient: str, exponent: int) -> str:
@@ -198,19 +199,27 @@ def _decimal_context(digits: int) -> Context:
     return c
 
 
-def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = "a decimal expansion") -> str:
+def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = "a decimal expansion",
+                    first=None) -> str:
     """``digits`` correct digits of a real number given by balls ``ball_at(prec)`` that shrink to it.
 
     The precision starts at ``start`` (default :func:`~p3p_classify.exact.precision.working_precision`)
     and grows by the shortfall (:func:`~p3p_classify.exact.precision.next_precision`) until the ball
-    has :func:`~p3p_classify.exact.precision.accuracy_bits` of relative accuracy.  The number must
-    not be 0 (a ball of 0 never gains relative accuracy); decide that exactly first.
+    has :func:`~p3p_classify.exact.precision.accuracy_bits` of relative accuracy.  ``first``, if
+    given, is the ball ``ball_at(start)`` already at hand (used when the loop starts at ``start``).
+    The number must not be 0 (a ball of 0 never gains relative accuracy); decide that exactly first.
     """
     need = accuracy_bits(digits)
-    prec = check_precision(max(start or 0, working_precision(digits)), what)
+    prec = working_precision(digits)
+    if start is not None and start >= prec:
+        prec = start
+    else:
+        first = None
+    check_precision(prec, what)
+    x = first if first is not None else ball_at(prec)
     while True:
-        x = ball_at(prec)
         have = x.rel_accuracy_bits() if x.is_finite() else None
         if have is not None and have >= need:
             return ball_to_decimal(x, digits)
         prec = next_precision(prec, what, have, need)
+        x = ball_at(prec)

@@ -28,6 +28,7 @@ p3p_classify.errors.PrecisionError: demo needs more than 100 bits of working pre
 from __future__ import annotations
 
 from contextlib import contextmanager
+from functools import lru_cache
 
 from flint import ctx
 
@@ -59,11 +60,13 @@ def bits_for_digits(digits: int) -> int:
     return -(-int(digits) * _LOG2_10_NUM // _LOG2_10_DEN)
 
 
+@lru_cache(maxsize=256)     # (asked for at every number printed, with a handful of digit counts)
 def accuracy_bits(digits: int) -> int:
     """Relative accuracy (bits) a ball needs for its midpoint to be printed with ``digits`` correct digits."""
     return bits_for_digits(digits) + GUARD_BITS
 
 
+@lru_cache(maxsize=256)
 def working_precision(digits: int, margin: int = WORKING_MARGIN) -> int:
     """The precision at which a computation aiming at ``digits`` correct digits starts."""
     return accuracy_bits(digits) + margin

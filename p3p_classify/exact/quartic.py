@@ -18,6 +18,7 @@ returns None and the caller uses the exact route (factorisation over Q + isolati
 from __future__ import annotations
 
 from functools import lru_cache
+from math import isfinite
 
 from flint import acb, arb, ctx, fmpq, fmpz, fmpz_poly
 
@@ -215,19 +216,16 @@ def real_roots_of(coeffs: tuple, F: BallPolynomial):
     return out
 
 
-def _realness(z: complex) -> float:
-    return abs(z.imag) / (1 + abs(z.real))
-
-
 def _certify_seeds(F: BallPolynomial, fl, approx, want):
     """Certified (enclosure, interval) pairs from the ``want`` most nearly real seeds, ascending, or None."""
-    if want < len(approx):
-        approx = sorted(approx, key=_realness)[:want]
+    if want < len(approx):      # the want smallest |imag| / (1 + |real|), ties in the seeds' order
+        realness = [abs(z.imag) / (1 + abs(z.real)) for z in approx]
+        approx = [approx[k] for k in sorted(range(len(approx)), key=realness.__getitem__)[:want]]
     try:
         seeds = sorted([_polish(fl, complex(z).real, 1) for z in approx])
     except (OverflowError, ZeroDivisionError):
         return None
-    if any(s != s or abs(s) == float("inf") for s in seeds):
+    if not all(map(isfinite, seeds)):
         return None
     out = []
     for s in seeds:
