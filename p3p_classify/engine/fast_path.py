@@ -35,7 +35,8 @@ from flint import acb, arb, arb_poly, ctx, fmpz_poly
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
 from p3p_classify.engine.physical import ball_physical
 from p3p_classify.engine.points import CertifiedPoint
-from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots
+from p3p_classify.exact.isolation import BallPolynomial
+from p3p_classify.exact.quartic import CertifiedRoot, real_roots_of
 from p3p_classify.table.decomposition import CONDITIONS, FREE, POLYNOMIALS, TriangularSet
 from p3p_classify.table.polynomials import coefficient_function
 from p3p_classify.table.text import FLINT_RING, flint_namespace
@@ -148,18 +149,19 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
         coeffs = tuple([int(c // g) for c in coeffs])
     if coeffs[0] == 0:
         return None
-    # h = h1(x) y + h0(x): y = -h0(x) / h1(x) (exact fmpq coefficients, constant first)
-    h = mb.y_coefficients(*params)
-    h0, h1 = h[:mb.y_split], h[mb.y_split:]
     points = []
     old = ctx.prec
     ctx.prec = FAST_PREC
     try:
-        rb = arb(params[2])
-        roots, quartic = certified_real_roots(coeffs, FAST_PREC, with_poly=True)
+        quartic = BallPolynomial(coeffs, FAST_PREC)     # (certified_real_roots, at the precision set here)
+        roots = real_roots_of(coeffs, quartic)
         if roots is None:
             return None
+        # h = h1(x) y + h0(x): y = -h0(x) / h1(x) (exact fmpq coefficients, constant first)
+        h = mb.y_coefficients(*params)
+        h0, h1 = h[:mb.y_split], h[mb.y_split:]
         b0, b1 = arb_poly(list(h0)), arb_poly(list(h1))       # ball polynomials at FAST_PREC
+        rb = arb(params[2])
         for enclosure, interval in roots:
             d = b1(enclosure)
             if d.contains(0):

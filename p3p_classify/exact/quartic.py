@@ -222,7 +222,7 @@ def _certify_seeds(F: BallPolynomial, fl, approx, want):
         realness = [abs(z.imag) / (1 + abs(z.real)) for z in approx]
         approx = [approx[k] for k in sorted(range(len(approx)), key=realness.__getitem__)[:want]]
     try:
-        seeds = sorted([_polish(fl, complex(z).real, 1) for z in approx])
+        seeds = sorted([_polish(fl, z.real, 1) for z in approx])      # (float or complex z)
     except (OverflowError, ZeroDivisionError):
         return None
     if not all(map(isfinite, seeds)):
