@@ -109,3 +109,21 @@ def test_refinement_converges_quadratically_with_huge_coefficients():
     with precision(70100):
         exact = (1 + (1 + 48 * arb(10) ** 300).sqrt()) / (2 * arb(10) ** 150)
     assert got.overlaps(exact)
+
+
+def test_ball_polynomials_are_exact_whatever_the_working_precision():
+    # coefficients far wider than the working precision: f and f' must still be exact (a rounded
+    # f' slows Newton's iteration to linear convergence), and the precision is restored
+    from flint import ctx
+    from p3p_classify.exact.isolation import exact_ball_polynomials
+    coeffs = (3 ** 400 + 1, -(7 ** 150), 5, -(2 ** 900 + 1), 11)
+    old = ctx.prec
+    ctx.prec = 53
+    try:
+        f, df = exact_ball_polynomials(coeffs)
+        assert ctx.prec == 53
+    finally:
+        ctx.prec = old
+    n = len(coeffs) - 1
+    assert all(f[k].is_exact() and f[k].unique_fmpz() == coeffs[n - k] for k in range(n + 1))
+    assert all(df[k].is_exact() and df[k].unique_fmpz() == (k + 1) * coeffs[n - 1 - k] for k in range(n))
