@@ -18,6 +18,7 @@ returns None and the caller uses the exact route (factorisation over Q + isolati
 from __future__ import annotations
 
 from functools import lru_cache
+from math import isfinite
 
 from flint import acb, arb, ctx, fmpq, fmpz, fmpz_poly
 
@@ -37,33 +38,43 @@ def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
     coefficients of huge inputs have 10^5 bits), with Python ints otherwise (cheaper for small
     ones); returned as a Python int.
     """
-    a, b, c, d, e = _integers(a, b, c, d, e)
-    i = 12 * a * e - 3 * b * d + c * c
-    j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * e * b * b - 2 * c * c * c
-    return int((4 * i * i * i - j * j) // 27)
+    return int(_twenty_seven_disc(*_integers((a, b, c, d, e)))[0] // 27)
+
+
+def _twenty_seven_disc(a, b, c, d, e) -> tuple:
+    """(27 disc = 4 I^3 - J^2, a e, b d, c^2, b^2) for integers a..e of one representation
+    (the products come along for :func:`real_root_count`)."""
+    ae, bd, cc, bb = a * e, b * d, c * c, b * b
+    i = 12 * ae - 3 * bd + cc
+    j = c * (72 * ae + 9 * bd - 2 * cc) - 27 * (a * d * d + e * bb)
+    return 4 * i * i * i - j * j, ae, bd, cc, bb
 
 
 _SMALL = 1 << 2048      # below this size Python's integer products beat the conversion to fmpz
 
 
-def _integers(*values) -> tuple:
-    """The exact integers ``values`` in the faster representation for products: Python ints when
-    all are small, flint integers otherwise (both exact; only the speed differs)."""
-    if all(-_SMALL < v < _SMALL for v in values):
-        return tuple(int(v) for v in values)
-    return tuple(fmpz(v) for v in values)
+def _integers(values: tuple) -> tuple:
+    """The exact integers ``values`` in a fast representation for products: as given when all are
+    small (the engine passes Python ints), flint integers otherwise (only the speed differs)."""
+    if -_SMALL < min(values) and max(values) < _SMALL:
+        return values
+    return tuple(map(fmpz, values))
 
 
 def real_root_count(a: int, b: int, c: int, d: int, e: int):
-    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided."""
-    disc = quartic_discriminant(a, b, c, d, e)
+    """Exact number of real roots of a squarefree quartic (a != 0); None if not squarefree or undecided.
+
+    sign(disc) = (-1)^(number of conjugate pairs); for disc > 0, P = 8 a c - 3 b^2 and
+    D = 64 a^3 e - 16 a^2 c^2 + 16 a b^2 c - 16 a^2 b d - 3 b^4 tell four real roots from none.
+    """
+    a, b, c, d, e = _integers((a, b, c, d, e))
+    disc, ae, bd, cc, bb = _twenty_seven_disc(a, b, c, d, e)
     if disc == 0:
         return None
     if disc < 0:
         return 2
-    a, b, c, d, e = _integers(a, b, c, d, e)
-    P = 8 * a * c - 3 * b * b
-    D = 64 * a * a * a * e - 16 * a * a * c * c + 16 * a * b * b * c - 16 * a * a * b * d - 3 * b * b * b * b
+    P = 8 * a * c - 3 * bb
+    D = 16 * a * (a * (4 * ae - cc - bd) + bb * c) - 3 * bb * bb
     if P > 0 or D > 0:
         return 0
     if P < 0 and D < 0:
@@ -205,19 +216,16 @@ def real_roots_of(coeffs: tuple, F: BallPolynomial):
     return out
 
 
-def _realness(z: complex) -> float:
-    return abs(z.imag) / (1 + abs(z.real))
-
-
 def _certify_seeds(F: BallPolynomial, fl, approx, want):
     """Certified (enclosure, interval) pairs from the ``want`` most nearly real seeds, ascending, or None."""
-    if want < len(approx):
-        approx = sorted(approx, key=_realness)[:want]
+    if want < len(approx):      # the want smallest |imag| / (1 + |real|), ties in the seeds' order
+        realness = [abs(z.imag) / (1 + abs(z.real)) for z in approx]
+        approx = [approx[k] for k in sorted(range(len(approx)), key=realness.__getitem__)[:want]]
     try:
-        seeds = sorted([_polish(fl, complex(z).real, 1) for z in approx])
+        seeds = sorted([_polish(fl, z.real, 1) for z in approx])      # (float or complex z)
     except (OverflowError, ZeroDivisionError):
         return None
-    if any(s != s or abs(s) == float("inf") for s in seeds):
+    if not all(map(isfinite, seeds)):
         return None
     out = []
     for s in seeds:
@@ -228,6 +236,13 @@ def _certify_seeds(F: BallPolynomial, fl, approx, want):
             return None
         out.append(got)
     return out
+
+
+def _integer_in(t: arb):
+    """The integer in the ball ``t`` if it holds exactly one, False if it holds none, else None."""
+    if not t.contains_integer():
+        return False
+    return t.unique_fmpz()
 
 
 @lru_cache(maxsize=1024)
@@ -314,50 +329,59 @@ class CertifiedRoot(AlgebraicNumber):
 
     def _find_rational(self):
         coeffs, lead = self._coeffs, self._coeffs[0]
-        n = self._lead_times_x(self._ball.real, self._prec)
-        if n is None:                          # the ball is too wide: one refinement to the bits it needs
-            m, e = self._ball.real.mid().man_exp()
-            need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
+        la = self._lead if self._lead is not None else arb(lead)         # exact
+        old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
+        ctx.prec = self._prec + 16
+        try:
+            n = _integer_in(self._ball.real * la)
+            if n is not None:
+                return None if n is False else self._root_at(n, la)
+        finally:
+            ctx.prec = old
+        # the ball is too wide: one refinement to the bits it needs
+        m, e = self._ball.real.mid().man_exp()
+        need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
+        try:
+            x = self.real_ball(need)
+        except PrecisionError:         # beyond a service's precision cap: the exact route needs none
+            x = None
+        if x is not None:
+            old = ctx.prec
+            ctx.prec = need + 16
             try:
-                n = self._lead_times_x(self.real_ball(need), need)
-            except PrecisionError:             # beyond a service's precision cap: the exact route needs none
-                n = None
-        if n is False:
-            return None                        # lead * x is not an integer: x is irrational
-        if n is None:                          # still undecided: compare the rational roots of F exactly
-            f = self._linear_factor(_factors_of(coeffs))
-            return None if f is None else fmpq(-f[0], f[1])
-        total, lead_power = fmpz(0), fmpz(1)   # lead^k * F(n / lead), exactly (homogeneous Horner, flint integers)
+                n = _integer_in(x * la)
+                if n is not None:
+                    return None if n is False else self._root_at(n, la)
+            finally:
+                ctx.prec = old
+        f = self._linear_factor(_factors_of(coeffs))     # still undecided: the rational roots of F, exactly
+        return None if f is None else fmpq(-f[0], f[1])
+
+    def _root_at(self, n: fmpz, la: arb):
+        """n / lead if it is a root of F lying in this root's isolating interval (so is this root), else
+        None (run at a working precision of at least the root's precision + 16 bits)."""
+        coeffs, lead = self._coeffs, self._coeffs[0]
+        m = int(n)
+        # lead^k * F(n / lead), exactly (homogeneous Horner).  With lead and n small every product has
+        # a small factor, so Python ints are cheapest; otherwise flint integers (fast big products)
+        if -_SMALL < lead < _SMALL and -_SMALL < m < _SMALL:
+            total, lead_power = 0, 1
+        else:
+            coeffs, lead, m = tuple(map(fmpz, coeffs)), fmpz(lead), n
+            total, lead_power = fmpz(0), fmpz(1)
         for c in coeffs:
-            total = total * n + c * lead_power
+            total = total * m + c * lead_power
             lead_power *= lead
         if total != 0:
             return None                        # the only candidate is not a root: x is irrational
-        cand = fmpq(n, lead)                   # a root of F; it is x iff it lies in x's isolating interval
-        old = ctx.prec
-        ctx.prec = self._prec + 16
-        try:                                   # a ball around cand decides the usual case ...
-            around = arb(n) / arb(lead)
-            if not around.overlaps(self._isolating):
-                return None
-            if self._isolating.contains(around):
-                return cand
-        finally:
-            ctx.prec = old
+        cand = fmpq(n, la.unique_fmpz())       # a root of F; it is x iff it lies in x's isolating interval
+        around = arb(n) / la                   # a ball around cand decides the usual case ...
+        if not around.overlaps(self._isolating):
+            return None
+        if self._isolating.contains(around):
+            return cand
         lo, hi = arb_interval(self._isolating)  # ... the exact endpoints the rest
         return cand if lo <= cand <= hi else None
-
-    def _lead_times_x(self, x: arb, prec: int):
-        """The integer lead * x if the ball ``x`` proposes one, False if it excludes every integer, else None."""
-        old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
-        ctx.prec = prec + 16
-        try:
-            t = x * (self._lead if self._lead is not None else arb(self._coeffs[0]))
-            if not t.contains_integer():
-                return False
-            return t.unique_fmpz()
-        finally:
-            ctx.prec = old
 
     def ball(self, prec: int = BASE_PREC) -> acb:
         """An enclosure with about ``prec`` bits of accuracy (refined by certified Newton steps)."""
