@@ -1,5 +1,6 @@
 """Regenerate p3p_classify/data/catalogue.jsonl (run from the repository root:
-``PYTHONPATH=. python3 scripts/make_catalogue.py``)."""
+``PYTHONPATH=. python3 scripts/make_catalogue.py``; a few minutes: a Groebner basis per piece of the case
+split).  Then paste ``summary_table()`` into README.md and docs/research.md (the test checks both)."""
 from pathlib import Path
 
 from p3p_classify.research.catalogue import PATH, build, dumps

@@ -15,12 +15,13 @@ The proof first checks that the table can be read that way: every condition a ro
 """
 from __future__ import annotations
 
+from p3p_classify.errors import InternalError
 from p3p_classify.derive.completeness import ALL, OFF_LINE, ON_LINE, SHARE
 from p3p_classify.derive.identities import b0_lines, check_b_zero
 from p3p_classify.derive.kernel import FREE, GEN, Stratum, condition, deg, rows
 from p3p_classify.table import decomposition as table
 
-__all__ = ["CASE_TREE", "EMPTY", "case_split_proof", "check_case_split", "table_problems"]
+__all__ = ["CASE_TREE", "EMPTY", "case_split_proof", "case_split_pieces", "check_case_split", "table_problems"]
 
 EMPTY = "no parameter point"
 # A node is (condition, subtree where it vanishes, subtree where it does not); a leaf is None (refined
@@ -119,7 +120,7 @@ def _no_solution_on_line(zeros, nonzero, st) -> str | None:
     return None
 
 
-def _settle(zeros, nonzero, log, used, depth=0) -> bool:
+def _settle(zeros, nonzero, log, used, depth=0, pieces=None) -> bool:
     """Refine the piece until every row is decided on it; then check that the applying rows cover it."""
     where = ", ".join([f"{c} = 0" for c in zeros] + [f"{c} != 0" for c in nonzero]) or "everywhere"
     st = _stratum(zeros, nonzero)
@@ -134,8 +135,8 @@ def _settle(zeros, nonzero, log, used, depth=0) -> bool:
             if depth >= _MAX_DEPTH:
                 log.append(f"FAIL {where}: gave up (too many splits), {ts.name} still undecided on {s}")
                 return False
-            return (_settle(zeros + [s], nonzero, log, used, depth + 1)
-                    & _settle(zeros, nonzero + [s], log, used, depth + 1))
+            return (_settle(zeros + [s], nonzero, log, used, depth + 1, pieces)
+                    & _settle(zeros, nonzero + [s], log, used, depth + 1, pieces))
         holds.append(ts)
     held = {ts.name for ts in holds}
     applying = [ts for ts in holds if not any(u in held for u in ts.unless)]
@@ -157,11 +158,16 @@ def _settle(zeros, nonzero, log, used, depth=0) -> bool:
         good, why = False, (" -- no set applies after the carve-outs" if not applying
                             else " -- the solutions with r x != p are given by no set")
     log.append(f"{'ok  ' if good else 'FAIL'} {where}: {said}{why}")
+    if pieces is not None:
+        pieces.append((tuple(zeros), tuple(nonzero), tuple(ts.name for ts in applying)))
     return good
 
 
-def case_split_proof() -> tuple[bool, list[str]]:
-    """Walk CASE_TREE and refine each leaf: every piece is empty or covered by the sets that apply there."""
+def case_split_proof(pieces: list | None = None) -> tuple[bool, list[str]]:
+    """Walk CASE_TREE and refine each leaf: every piece is empty or covered by the sets that apply there.
+
+    ``pieces``, if given, receives (zero conditions, nonzero conditions, applying rows) for every final piece
+    not proven empty (the pieces partition the parameter space: each point lies on exactly one)."""
     problems = table_problems()
     if problems:
         return False, [f"FAIL {p}" for p in problems]
@@ -174,13 +180,23 @@ def case_split_proof() -> tuple[bool, list[str]]:
             log.append(f"{'ok  ' if empty else 'FAIL'} {where}: {EMPTY}")
             ok &= empty
             continue
-        ok &= _settle(zeros, nonzero, log, used)
+        ok &= _settle(zeros, nonzero, log, used, pieces=pieces)
     _STRATA.clear()
     for ts in rows():
         if ts.name not in used:
             log.append(f"FAIL {ts.name} applies on no piece of the case split")
             ok = False
     return bool(ok), log
+
+
+def case_split_pieces() -> list[tuple]:
+    """The final pieces of the case split not proven empty: (zero conditions, nonzero conditions, applying
+    rows), in the proof's order.  Raises InternalError when the case split itself does not hold."""
+    pieces: list = []
+    ok, log = case_split_proof(pieces)
+    if not ok:
+        raise InternalError("the case split does not hold: " + "; ".join(x for x in log if x.startswith("FAIL")))
+    return pieces
 
 
 def check_case_split():

@@ -107,8 +107,6 @@ def _reuse_set_instances(rows, set_rows) -> None:
                 break
 
 
-SET_DRAWS = 800          # draws per sampler when collecting the combinations of applying sets
-
 # The equations of a triangular set that make the scene degenerate: a condition that is exactly the
 # monomial a (or b) means a = |BC|^2/|AB|^2 = 0 (or b = |AC|^2/|AB|^2 = 0) on the whole stratum.
 _DEGENERATE = {3: ("|BC|^2/|AB|^2", "B = C"), 4: ("|AC|^2/|AB|^2", "A = C")}
@@ -141,82 +139,46 @@ def degenerate_reason(key) -> str | None:
     return None
 
 
-def _right_triangle_seen_in_its_plane(rng) -> tuple:
-    """A parameter point of TS15 (R identically 0) that a real scene has: the camera in the plane of
-    a triangle with a right angle at C, on its circumcircle.  Then AB is a diameter, seen at a right
-    angle (r = 0), and the rays are coplanar: p = 2 cos(beta), q = 2 sin(beta), so p^2 + q^2 = 4
-    (G = 0).  On TS5's stratum (p^2 + q^2) a = q^2, (p^2 + q^2) b = p^2, r = 0 (the sides
-    |BC|^2 : |AC|^2 : |AB|^2 = q^2 : p^2 : 4 of the right triangle), and there TS4's quadratic is
-    p^2 (q x - 1) G / (p^2 + q^2) = 0 identically: the solutions form a line (``errata
-    ts5_x_equation``).  Rational cos/sin from a random rational slope s (stereographic).
-    """
-    s = fmpq(rng.randint(1, 40), rng.randint(1, 40))
-    cos, sin = (1 - s * s) / (1 + s * s), 2 * s / (1 + s * s)
-    p, q = 2 * cos, 2 * sin
-    return (p, q, fmpq(0), q * q / 4, p * p / 4)
+def _combination_reason(recs) -> str:
+    """Why no real scene has this combination: the distinct reasons of its pieces, in order."""
+    reasons = []
+    for r in recs:
+        if r["reason"] not in reasons:
+            reasons.append(r["reason"])
+    return "on every piece of the case split with these sets: " + "; ".join(reasons)
 
 
-# Targeted searches for combinations of sets that the samplers reach only off real scenes.
-TARGETED = {("TS15",): _right_triangle_seen_in_its_plane}
-
-
-def _set_records() -> list[dict]:
+def _set_records(decisions) -> list[dict]:
     """One record per combination of applying triangular sets (a stratum of the table, or an intersection
-    of strata where several sets apply at once) that the samplers reach, plus every set they miss."""
-    from p3p_classify.engine.classify import classify_point
-    from p3p_classify.engine.solve import solve_point
-    from p3p_classify.geometry.generator import KINDS, UNREACHABLE, generate
-    from p3p_classify.research.strata import SAMPLERS
-    from p3p_classify.table.decomposition import TABLE
-    rng = random.Random(20261216)
-    found: dict = {}
-    failed: dict = {}
-    for sampler in SAMPLERS.values():
-        for _ in range(SET_DRAWS):
-            params = sampler(rng)
-            cls = classify_point(params)
-            key = tuple(cls.sets)
-            rep = solve_point(params).realizable
-            if key not in found or (rep["realizable"] and not found[key][1]):
-                found[key] = (params, rep["realizable"])
-            if not rep["realizable"]:
-                failed.setdefault(key, set()).update(rep["failed"])
-    for key, targeted in TARGETED.items():
-        if key in found and found[key][1]:
-            continue
-        for _ in range(ATTEMPTS):
-            params = targeted(rng)
-            if tuple(classify_point(params).sets) == key and solve_point(params).realizable["realizable"]:
-                found[key] = (params, True)
-                break
-    scenes = {}
-    for kind in KINDS:
-        sc = generate(kind, random.Random(0))
-        key = tuple(classify_point(_params_of(sc)).sets)
-        scenes.setdefault(key, (kind, sc))
+    of strata where several sets apply at once) that some piece of the case split has -- every
+    combination any parameter point has, since the pieces partition the parameter space -- in the order
+    of the sets.  A combination is reached when one of its pieces is; its record lists every piece with
+    its status and certificate (:func:`p3p_classify.research.pieces.decide_all`)."""
+    from p3p_classify.geometry.generator import UNREACHABLE
+    groups: dict = {}
+    for rec in decisions:
+        groups.setdefault(tuple(rec["sets"]), []).append(rec)
     rows = []
-    for key in sorted(found, key=lambda k: [int(n[2:]) for n in k]):
-        params, real = found[key]
-        if key in scenes:
-            kind, sc = scenes[key]
-            params, real = _params_of(sc), True
-        rec = {"stratum": "sets " + "+".join(key), "generator_kind": scenes[key][0] if key in scenes else None,
-               "reached": bool(real)}
-        rec.update(_instance(params))
-        rec["rational_scene"] = ({"world": scenes[key][1]["world"][:3], "bearings": scenes[key][1]["bearings"][:3]}
-                                 if key in scenes else None)
+    for key in sorted(groups, key=lambda k: [int(n[2:]) for n in k]):
+        recs = groups[key]
+        reached = [r for r in recs if r["status"] == "reached"]
+        with_scene = [r for r in reached if r["rational_scene"]]
+        src = (with_scene or reached or [r for r in recs if r["witness"]] or [None])[0]
+        rec = {"stratum": "sets " + "+".join(key), "generator_kind": src["source"] if with_scene else None,
+               "reached": bool(reached)}
+        if src is not None:
+            rec.update(_instance(tuple(fmpq(*map(int, (src["witness"][k].split("/") + ["1"])[:2]))
+                                       for k in PARAMETERS)))
+        else:
+            rec["params"] = None
+        rec["rational_scene"] = src["rational_scene"] if with_scene else None
         why = degenerate_reason(key) or next((r for k, r in UNREACHABLE.items() if all(n in k for n in key)), None)
-        rec["rational_scene_reason"] = None if key in scenes else (
-            why or ("no real scene reaches these sets" if not real else
+        rec["rational_scene_reason"] = None if with_scene else (
+            why or ("no real scene reaches these sets" if not reached else
                     "real scenes exist; the scene generator has no rational construction for these sets"))
-        rec["unreachable_reason"] = None if real else (
-            why or "no realizable instance among the draws; they fail: " + ", ".join(sorted(failed.get(key, ()))))
+        rec["unreachable_reason"] = None if reached else _combination_reason(recs)
+        rec["pieces"] = [{k: r[k] for k in ("zero", "nonzero", "status", "reason", "witness")} for r in recs]
         rows.append(rec)
-    missing = [ts.name for ts in TABLE if not any(ts.name in key for key in found)]
-    for name in missing:
-        rows.append({"stratum": "sets " + name, "generator_kind": None, "reached": False, "params": None,
-                     "rational_scene": None, "rational_scene_reason": "no sampler instance",
-                     "unreachable_reason": "no sampler reaches this set"})
     return rows
 
 
@@ -224,9 +186,13 @@ def _params_of(sc) -> tuple:
     return tuple(fmpq(*map(int, (sc["truth"]["params"][k].split("/") + ["1"])[:2])) for k in PARAMETERS)
 
 
-def build() -> list[dict]:
+def build(reuse=None) -> list[dict]:
     """Recompute every record (deterministic: fixed seeds): one per sampler stratum and generator kind,
-    then one per combination of applying triangular sets."""
+    then one per combination of applying triangular sets of the case split.
+
+    ``reuse``: records whose pieces' exact decisions (empty, not realizable: the Groebner bases) are
+    taken as they stand instead of recomputed (see :func:`p3p_classify.research.pieces.decide_all`)."""
+    from p3p_classify.research.pieces import decide_all
     from p3p_classify.geometry.generator import KINDS
     from p3p_classify.research.strata import SAMPLERS
     rows = []
@@ -235,7 +201,8 @@ def build() -> list[dict]:
     for kind in KINDS:
         if kind not in SAMPLERS:
             rows.append(_record(kind, None, kind))
-    set_rows = _set_records()
+    known = None if reuse is None else [pc for r in reuse for pc in r.get("pieces", ())]
+    set_rows = _set_records(decide_all(known))
     _reuse_set_instances(rows, set_rows)
     return rows + set_rows
 
