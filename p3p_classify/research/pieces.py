@@ -16,8 +16,10 @@ Each piece gets one status, with its certificate:
   nonzero conditions are saturated away);
 * ``"not realizable"``: a polynomial that no real scene can make vanish lies in that ideal
   (:data:`OBSTRUCTIONS`: a, b -- a side of the triangle would be 0 --, p^2 - 4, q^2 - 4, r^2 - 4 --
-  an angle between two rays would be 0 or pi); ``real_point`` is a rational point of the piece when one
-  is known (then the piece has real points, only no scene), else None;
+  an angle between two rays would be 0 or pi), or, with ES (p1, p2) added to the ideal, one of them
+  times x or y, or x or y alone (:func:`solution_obstruction`: at every solution of every point either
+  the point is no scene or the solution is not physical); ``witness`` is then a rational point of the
+  piece when one is known (the piece has real points, only no scene), else None;
 * ``"undecided"``: none of these; listed so that a reader sees it (none today).
 
 Witnesses come from a pool of exact points (:func:`candidate_points`: the samplers of

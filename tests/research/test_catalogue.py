@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from p3p_classify import solve
-from p3p_classify.research import catalogue
+from p3p_classify.research import catalogue, pieces
 from p3p_classify.research.structure import point_structure
 from p3p_classify.table.decomposition import PARAMETERS
 
@@ -13,13 +13,78 @@ SHIPPED = Path(catalogue.__file__).resolve().parent.parent / "data" / catalogue.
 
 
 def test_regenerated_catalogue_is_the_shipped_file():
-    assert catalogue.dumps(catalogue.build()) == SHIPPED.read_text(encoding="utf-8")
+    """Everything but the pieces' Groebner decisions is recomputed (those are re-checked on a sample below)."""
+    assert catalogue.dumps(catalogue.build(reuse=catalogue.load())) == SHIPPED.read_text(encoding="utf-8")
+
+
+def _shipped_pieces():
+    return [pc for r in catalogue.load() for pc in r.get("pieces", ())]
+
+
+def test_every_piece_of_the_case_split_is_listed_once():
+    """The combinations are complete: the case split's pieces partition the parameter space, and the
+    catalogue lists every one of them (with its applying sets) exactly once."""
+    shipped = [(tuple(pc["zero"]), tuple(pc["nonzero"]), r["stratum"]) for r in catalogue.load()
+               for pc in r.get("pieces", ())]
+    proof = [(z, n, "sets " + "+".join(sets)) for z, n, sets in pieces.pieces()]
+    assert sorted(shipped) == sorted(proof)
+    assert len(set(shipped)) == len(shipped)
+
+
+def test_every_piece_has_a_decision_with_its_certificate():
+    all_pieces = pieces.pieces()
+    index = {(tuple(z), tuple(n)): i for i, (z, n, _) in enumerate(all_pieces)}
+    statuses = set()
+    for pc in _shipped_pieces():
+        statuses.add(pc["status"])
+        assert pc["status"] in ("reached", "empty", "not realizable"), pc
+        if pc["status"] == "empty":
+            assert pc["witness"] is None and pc["reason"] == pieces.EMPTY_REASON
+            continue
+        # a reached or not realizable piece shows a rational point on it: it has real points
+        params = tuple(_q(pc["witness"][k]) for k in PARAMETERS)
+        assert pieces.locate(params, all_pieces) == index[(tuple(pc["zero"]), tuple(pc["nonzero"]))], pc
+        assert solve(*params).realizable["realizable"] == (pc["status"] == "reached"), pc
+    assert statuses == {"reached", "empty", "not realizable"}
+
+
+def test_a_sample_of_the_reasons_recomputes():
+    """Every parameter obstruction, and the emptiness of the three smallest empty pieces, recomputed (the
+    obstruction a*x with ES takes about a minute: its check at the piece's point is the next test)."""
+    by_key = {(tuple(z), tuple(n)): (z, n, s) for z, n, s in pieces.pieces()}
+    shipped = _shipped_pieces()
+    empty = sorted((pc for pc in shipped if pc["status"] == "empty"), key=lambda pc: len(pc["zero"]))[:3]
+    for pc in empty:
+        assert pieces.decide_empty(by_key[(tuple(pc["zero"]), tuple(pc["nonzero"]))]), pc
+    for pc in shipped:
+        piece = by_key[(tuple(pc["zero"]), tuple(pc["nonzero"]))]
+        if pc["status"] == "not realizable" and " lies in the piece's ideal " in pc["reason"]:
+            assert pc["reason"].startswith(pieces.obstruction(piece) + " lies in"), pc
+
+
+def test_solution_obstructions_hold_at_the_pieces_point():
+    """A piece with a*x (say) in its ideal with ES: at its rational point no solution is physical and a = 0 or
+    every solution has x = 0 (the proof is the Groebner basis; this is the check at one exact point)."""
+    rows = [pc for pc in _shipped_pieces() if pc["status"] == "not realizable" and "ES (p1, p2)" in pc["reason"]]
+    assert rows
+    for pc in rows:
+        params = tuple(_q(pc["witness"][k]) for k in PARAMETERS)
+        res = solve(*params)
+        assert not res.realizable["has_physical_solution"]
+        factor = pc["reason"].split(" lies in")[0]
+        param = factor.rsplit("*", 1)[0][1:-1] if "*" in factor else None
+        assert not res.infinite
+        assert (param is not None and params[PARAMETERS.index(param)] == 0) or all(
+            pt.x.rational is not None and pt.x.rational == 0 for pt in res.points), pc
 
 
 def test_every_record_resolves_and_is_consistent():
     rows = catalogue.load()
     assert rows
     for r in rows:
+        if r["params"] is None:         # a combination no parameter point has: every piece is empty
+            assert r["pieces"] and all(pc["status"] == "empty" for pc in r["pieces"]) and not r["reached"]
+            continue
         params = tuple(r["params"][k] for k in PARAMETERS)
         s = point_structure(params)
         assert s["components"] == r["components"] and s["n_physical"] == r["n_physical"], r["stratum"]
@@ -45,12 +110,17 @@ def test_summary_table_lists_every_stratum():
 
 
 def test_every_unreached_row_has_a_computed_reason():
-    """'Not reached' is never 'not found among the draws': the reason is the table's computation that
-    the stratum forces a = 0 or b = 0, and the row's instance shows it."""
+    """'Not reached' is never 'not found among the draws': for a sampler's stratum the reason is the table's
+    computation that the stratum forces a = 0 or b = 0, and the row's instance shows it; for a combination
+    of sets it is the reasons of its pieces, none of which is reached."""
     from p3p_classify.engine.classify import classify_point
     unreached = [r for r in catalogue.load() if not r["reached"]]
     assert unreached
     for r in unreached:
+        if "pieces" in r:
+            assert not any(pc["status"] == "reached" for pc in r["pieces"])
+            assert r["unreachable_reason"] == catalogue._combination_reason(r["pieces"]), r["stratum"]
+            continue
         params = tuple(r["params"][k] for k in PARAMETERS)
         sets = tuple(classify_point(tuple(_q(v) for v in params)).sets)
         assert r["unreachable_reason"] == catalogue.degenerate_reason(sets), r["stratum"]
@@ -74,7 +144,7 @@ def test_targeted_search_lands_on_ts15_only():
     from p3p_classify.engine.classify import classify_point
     rng = random.Random(3)
     for _ in range(20):
-        params = catalogue._right_triangle_seen_in_its_plane(rng)
+        params = pieces._right_triangle_seen_in_its_plane(rng)
         assert classify_point(params).sets == ["TS15"]
 
 
