@@ -34,7 +34,7 @@ from p3p_classify.exact.rationals import to_rational
 from p3p_classify.research.borders import PROJECTION, border_groups
 from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE
 
-__all__ = ["Slice", "parameter_slice", "camera_slice", "partition", "XY"]
+__all__ = ["Slice", "parameter_slice", "camera_slice", "partition", "border_arcs", "XY"]
 
 XY = fmpq_mpoly_ctx.get(("X", "Y"), "lex")
 _XYxy = fmpq_mpoly_ctx.get(("X", "Y", "x", "y"), "lex")
@@ -232,14 +232,17 @@ def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
     return sorted(out, key=cmp_to_key(compare_real))
 
 
-def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
-    """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
-    each with a rational sample point and its exact counts (see the module docstring)."""
-    from p3p_classify.research.family_counts import rational_number, sample_between
+def _ranges(x_range, y_range):
     x0, x1 = (to_rational(v, "x range") for v in x_range)
     y0, y1 = (to_rational(v, "y range") for v in y_range)
     if not (x0 < x1 and y0 < y1):
         raise InputError("the ranges must have LO < HI")
+    return x0, x1, y0, y1
+
+
+def _critical_x(sl: Slice, x0: fmpq, x1: fmpq) -> tuple[list, list]:
+    """(the border polynomials of positive degree in Y, the distinct critical X values in (x0, x1) in
+    increasing order): the real roots of lc_Y, disc_Y and pairwise Res_Y of the border polynomials."""
     polys = [f for f, _ in sl.borders]
     in_y = [f for f in polys if _deg(f, 1) > 0]
     projection = [f for f in polys if _deg(f, 1) <= 0]
@@ -259,14 +262,35 @@ def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     for z in critical:
         if not distinct or compare_real(distinct[-1], z) != 0:
             distinct.append(z)
+    return in_y, distinct
+
+
+def _sections(in_y, xs: fmpq, y0: fmpq, y1: fmpq) -> list:
+    """The distinct Y-roots in (y0, y1) of the border curves over the rational X = xs, increasing, each as
+    (root, [indices into in_y of the curves through it])."""
+    found = []
+    for i, f in enumerate(in_y):
+        for z in _real_roots_between(_univariate(f, 1, xs), y0, y1):
+            for entry in found:
+                if compare_real(entry[0], z) == 0:
+                    entry[1].append(i)
+                    break
+            else:
+                found.append((z, [i]))
+    return sorted(found, key=cmp_to_key(lambda u, v: compare_real(u[0], v[0])))
+
+
+def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
+    """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
+    each with a rational sample point and its exact counts (see the module docstring)."""
+    from p3p_classify.research.family_counts import rational_number, sample_between
+    x0, x1, y0, y1 = _ranges(x_range, y_range)
+    in_y, distinct = _critical_x(sl, x0, x1)
     bounds = [rational_number(x0)] + distinct + [rational_number(x1)]
     cells = []
     for k, (left, right) in enumerate(zip(bounds, bounds[1:])):
         xs = sample_between(left, right)
-        ys = []
-        for f in in_y:
-            ys.extend(_real_roots_between(_univariate(f, 1, xs), y0, y1))
-        ys.sort(key=cmp_to_key(compare_real))
+        ys = [z for z, _ in _sections(in_y, xs, y0, y1)]
         ybounds = [rational_number(y0)] + ys + [rational_number(y1)]
         for below, above in zip(ybounds, ybounds[1:]):
             if compare_real(below, above) == 0:
@@ -279,6 +303,58 @@ def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
         if progress:
             progress(k + 1, len(bounds) - 1)
     return cells
+
+
+def _algebraic(z) -> dict:
+    """An exact real algebraic number as JSON: minimal polynomial (low degree first), isolating interval."""
+    from p3p_classify.exact.algebraic import arb_interval
+    lo, hi = arb_interval(z.real_ball())
+    return {"digits": z.digits(12), "polynomial": [int(c) for c in z.poly.coeffs()],
+            "interval": [str(lo), str(hi)]}
+
+
+def border_arcs(sl: Slice, x_range, y_range) -> dict:
+    """The one-dimensional cells of the cylindrical decomposition that lie over the open X-intervals:
+    the arcs of the border curves between consecutive critical X values, each with an algebraic sample
+    point (the rational X sample of its interval, Y a real root of the curve there) and the exact counts
+    at that point (over the number field Q(Y)); plus the critical X values themselves, exact.
+
+    Returns ``{"critical_x": [algebraic], "arcs": [{"x": [lo, hi], "x_sample", "y_sample": algebraic,
+    "curves": [border polynomials through the sample], "n_physical", "n_real", "n_complex", "curve",
+    "multiplicities"}]}``.  Over an open X-interval the arcs are delineable (the module docstring), so
+    every point of an arc has the counts of its sample: on the arc the solutions' structure is constant.
+    Not included: the cells over the critical X values themselves (the 0-dimensional crossing and
+    singular points and the vertical segments between them), whose Y coordinates are roots of
+    polynomials over Q(critical X); see docs/research.md.  Parameter slices only (a camera slice's
+    counts at an algebraic position are not computed here).
+    """
+    from p3p_classify.research.family_counts import rational_number, sample_between
+    from p3p_classify.research.numberfield import NumberField, count_solutions
+    if sl.kind != "parameters":
+        raise InputError("border arcs are computed for parameter slices only")
+    x0, x1, y0, y1 = _ranges(x_range, y_range)
+    in_y, distinct = _critical_x(sl, x0, x1)
+    bounds = [rational_number(x0)] + distinct + [rational_number(x1)]
+    arcs = []
+    for left, right in zip(bounds, bounds[1:]):
+        xs = sample_between(left, right)
+        for z, through in _sections(in_y, xs, y0, y1):
+            P1, P2, V = (_at_x(P, xs) for P in (sl.P1, sl.P2, sl.V))
+            counts = dict(count_solutions(NumberField(fmpq_poly(z.poly), z), P1, P2, V))
+            counts.pop("physical_multiplicities", None)
+            arcs.append({"x": [left.digits(12), right.digits(12)], "x_sample": str(xs), "y_sample": _algebraic(z),
+                         "curves": [str(in_y[i]) for i in through], **counts})
+    return {"critical_x": [_algebraic(z) for z in distinct], "arcs": arcs}
+
+
+def _at_x(P, xs: fmpq):
+    """P in (X, Y, x, y) with X = xs, as a polynomial in (t, x, y) of the number-field module (t = Y)."""
+    from p3p_classify.research.numberfield import TXY
+    out: dict = {}
+    for (i, j, k, m), c in P.to_dict().items():
+        key = (j, k, m)
+        out[key] = out.get(key, fmpq(0)) + c * xs ** i
+    return TXY.from_dict({e: c for e, c in out.items() if c != 0})
 
 
 def _count_at(sl: Slice, xs: fmpq, ys: fmpq) -> dict:

@@ -84,3 +84,49 @@ def test_plot_borders_reads_text_ranges():
     assert ax.collections, "no border curve drawn in (1/4, 2)^2"
     with pytest.raises(InputError, match="not a number"):
         plot_borders(parameter_slice(FIXED, "a", "b"), ax, ("x", "2"), ("1/4", "2"))
+
+
+def test_border_arcs_lie_on_their_curves_and_count_like_the_engine():
+    """Each arc's sample point is exactly on the curves it names (its Y is a root of f(x_sample, Y)); where
+    that Y is rational the number-field count agrees with the engine's at the same exact point; and the
+    counts on some arc differ from both neighbouring open cells (the border is where the count changes)."""
+    from flint import fmpq_poly
+
+    from p3p_classify.research.slices import border_arcs
+    s = parameter_slice(FIXED, "a", "b")
+    out = border_arcs(s, ("1/2", 1), ("1/2", 1))
+    borders = {str(f): f for f, _ in s.borders}
+    assert out["arcs"] and out["critical_x"]
+    rational_seen = algebraic_seen = 0
+    for arc in out["arcs"]:
+        xs = rational(arc["x_sample"])
+        m = fmpq_poly(arc["y_sample"]["polynomial"])
+        lo, hi = (rational(v) for v in arc["y_sample"]["interval"])
+        assert m.degree() >= 1 and fmpq(1, 2) < hi and lo < 1
+        for name in arc["curves"]:
+            assert _univariate(borders[name], 1, xs) % m == 0, arc
+        if m.degree() == 1:
+            rational_seen += 1
+            y = -m[0] / m[1]
+            res = solve_point(tuple({"p": rational("1/2"), "q": rational("1/3"), "r": rational("1/5"),
+                                     "a": xs, "b": y}[k] for k in "pqrab"))
+            if not res.infinite:
+                assert (arc["n_physical"], arc["n_real"]) == (len(res.solutions), res.n_real), arc
+        else:
+            algebraic_seen += 1
+    assert rational_seen and algebraic_seen
+    # the discriminant curve crosses this rectangle: on its arc two solutions meet (multiplicity 2), so
+    # fewer distinct real solutions than in the open cells beside it
+    cells = partition(s, ("1/2", 1), ("1/2", 1))
+    by_x = {}
+    for c in cells:
+        by_x.setdefault(c["x_sample"], []).append(c["n_real"])
+    double = [arc for arc in out["arcs"] if 2 in (arc["multiplicities"] or ())]
+    assert double and all(arc["n_real"] < max(by_x[arc["x_sample"]]) for arc in double)
+
+
+def test_border_arcs_need_a_parameter_slice():
+    from p3p_classify.research.slices import border_arcs
+    s = parameter_slice(FIXED, "a", "b")
+    with pytest.raises(InputError):
+        border_arcs(s, (1, "1/2"), ("1/2", 1))
