@@ -86,15 +86,15 @@ def test_plot_borders_reads_text_ranges():
         plot_borders(parameter_slice(FIXED, "a", "b"), ax, ("x", "2"), ("1/4", "2"))
 
 
-def test_border_arcs_lie_on_their_curves_and_count_like_the_engine():
+def test_lower_cells_lie_on_their_curves_and_count_like_the_engine():
     """Each arc's sample point is exactly on the curves it names (its Y is a root of f(x_sample, Y)); where
     that Y is rational the number-field count agrees with the engine's at the same exact point; and the
     counts on some arc differ from both neighbouring open cells (the border is where the count changes)."""
     from flint import fmpq_poly
 
-    from p3p_classify.research.slices import border_arcs
+    from p3p_classify.research.slices import lower_cells
     s = parameter_slice(FIXED, "a", "b")
-    out = border_arcs(s, ("1/2", 1), ("1/2", 1))
+    out = lower_cells(s, ("1/2", 1), ("1/2", 1), fibres=False)
     borders = {str(f): f for f, _ in s.borders}
     assert out["arcs"] and out["critical_x"]
     rational_seen = algebraic_seen = 0
@@ -125,8 +125,44 @@ def test_border_arcs_lie_on_their_curves_and_count_like_the_engine():
     assert double and all(arc["n_real"] < max(by_x[arc["x_sample"]]) for arc in double)
 
 
-def test_border_arcs_need_a_parameter_slice():
-    from p3p_classify.research.slices import border_arcs
+def test_lower_cells_need_a_parameter_slice():
+    from p3p_classify.research.slices import lower_cells
     s = parameter_slice(FIXED, "a", "b")
     with pytest.raises(InputError):
-        border_arcs(s, (1, "1/2"), ("1/2", 1))
+        lower_cells(s, (1, "1/2"), ("1/2", 1))
+
+
+def test_fibres_over_critical_values_are_exact():
+    """Over each critical value: the 0-D cells name the curves through them -- where two curves meet, their
+    resultant in Y vanishes at the critical X (checked exactly: its minimal polynomial divides it) -- and
+    at a rational critical X the vertical segments' counts are the engine's at the same exact point."""
+    from flint import fmpq_poly
+
+    from p3p_classify.research.slices import _in_x, lower_cells
+    s = parameter_slice(FIXED, "a", "b")
+    out = lower_cells(s, ("1/2", "3/5"), ("1/2", 1))
+    borders = {str(f): f for f, _ in s.borders}
+    assert out["fibres"] and len(out["fibres"]) == len(out["critical_x"])
+    crossings = rational_segments = 0
+    for fibre in out["fibres"]:
+        m = fmpq_poly(fibre["x"]["polynomial"])
+        assert fibre["points"] and len(fibre["segments"]) == len(fibre["points"]) + 1
+        for pt in fibre["points"]:
+            assert pt["curves"], pt
+            lo, hi = (rational(v) for v in pt["y"]["interval"])
+            assert fmpq(1, 2) < lo <= hi < 1
+            for i, f in enumerate(pt["curves"]):
+                for g in pt["curves"][i + 1:]:
+                    crossings += 1
+                    assert _in_x(borders[f].resultant(borders[g], "Y")) % m == 0
+        ends = [pt["y"]["interval"] for pt in fibre["points"]]
+        for seg, left, right in zip(fibre["segments"][1:-1], ends, ends[1:]):
+            assert rational(left[1]) < rational(seg["y_sample"]) < rational(right[0])
+        if m.degree() == 1:
+            x = -m[0] / m[1]
+            for seg in fibre["segments"]:
+                rational_segments += 1
+                res = solve_point((rational("1/2"), rational("1/3"), rational("1/5"), x, rational(seg["y_sample"])))
+                if not res.infinite:
+                    assert (seg["n_physical"], seg["n_real"]) == (len(res.solutions), res.n_real), seg
+    assert crossings and rational_segments
