@@ -92,7 +92,7 @@ def test_lower_cells_lie_on_their_curves_and_count_like_the_engine():
     counts on some arc differ from both neighbouring open cells (the border is where the count changes)."""
     from flint import fmpq_poly
 
-    from p3p_classify.research.slices import lower_cells
+    from p3p_classify.research.slice_cells import lower_cells
     s = parameter_slice(FIXED, "a", "b")
     out = lower_cells(s, ("1/2", 1), ("1/2", 1), fibres=False)
     borders = {str(f): f for f, _ in s.borders}
@@ -126,7 +126,7 @@ def test_lower_cells_lie_on_their_curves_and_count_like_the_engine():
 
 
 def test_lower_cells_need_a_parameter_slice():
-    from p3p_classify.research.slices import lower_cells
+    from p3p_classify.research.slice_cells import lower_cells
     s = parameter_slice(FIXED, "a", "b")
     with pytest.raises(InputError):
         lower_cells(s, (1, "1/2"), ("1/2", 1))
@@ -138,7 +138,8 @@ def test_fibres_over_critical_values_are_exact():
     at a rational critical X the vertical segments' counts are the engine's at the same exact point."""
     from flint import fmpq_poly
 
-    from p3p_classify.research.slices import _in_x, lower_cells
+    from p3p_classify.research.slice_cells import lower_cells
+    from p3p_classify.research.slices import _in_x
     s = parameter_slice(FIXED, "a", "b")
     out = lower_cells(s, ("1/2", "3/5"), ("1/2", 1))
     borders = {str(f): f for f, _ in s.borders}
