@@ -16,6 +16,11 @@ irreducible border polynomial has content 1 in Y, so it never vanishes identical
 point), so each sector between consecutive curves is a connected open set that meets no
 border: one exact count, computed at one rational sample point.
 
+:func:`p3p_classify.research.slice_cells.lower_cells` gives the decomposition's other cells
+(parameter slices): the arcs of the curves over the open X-intervals with algebraic sample points
+and exact counts over Q(Y), and over each critical X value the 0-dimensional cells (exact, with the
+curves through them) and the vertical segments between them with exact counts over Q(X).
+
 >>> s = parameter_slice({"p": "1/2", "q": "1/3", "r": "1/5"}, "a", "b")
 >>> len(s.borders) > 0
 True
@@ -232,14 +237,17 @@ def _real_roots_between(poly: fmpq_poly, lo: fmpq, hi: fmpq) -> list:
     return sorted(out, key=cmp_to_key(compare_real))
 
 
-def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
-    """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
-    each with a rational sample point and its exact counts (see the module docstring)."""
-    from p3p_classify.research.family_counts import rational_number, sample_between
+def _ranges(x_range, y_range):
     x0, x1 = (to_rational(v, "x range") for v in x_range)
     y0, y1 = (to_rational(v, "y range") for v in y_range)
     if not (x0 < x1 and y0 < y1):
         raise InputError("the ranges must have LO < HI")
+    return x0, x1, y0, y1
+
+
+def _critical_x(sl: Slice, x0: fmpq, x1: fmpq) -> tuple[list, list]:
+    """(the border polynomials of positive degree in Y, the distinct critical X values in (x0, x1) in
+    increasing order): the real roots of lc_Y, disc_Y and pairwise Res_Y of the border polynomials."""
     polys = [f for f, _ in sl.borders]
     in_y = [f for f in polys if _deg(f, 1) > 0]
     projection = [f for f in polys if _deg(f, 1) <= 0]
@@ -259,14 +267,35 @@ def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
     for z in critical:
         if not distinct or compare_real(distinct[-1], z) != 0:
             distinct.append(z)
+    return in_y, distinct
+
+
+def _sections(in_y, xs: fmpq, y0: fmpq, y1: fmpq) -> list:
+    """The distinct Y-roots in (y0, y1) of the border curves over the rational X = xs, increasing, each as
+    (root, [indices into in_y of the curves through it])."""
+    found = []
+    for i, f in enumerate(in_y):
+        for z in _real_roots_between(_univariate(f, 1, xs), y0, y1):
+            for entry in found:
+                if compare_real(entry[0], z) == 0:
+                    entry[1].append(i)
+                    break
+            else:
+                found.append((z, [i]))
+    return sorted(found, key=cmp_to_key(lambda u, v: compare_real(u[0], v[0])))
+
+
+def partition(sl: Slice, x_range, y_range, progress=None) -> list[dict]:
+    """The open sectors of a cylindrical decomposition of the rectangle by the border curves,
+    each with a rational sample point and its exact counts (see the module docstring)."""
+    from p3p_classify.research.family_counts import rational_number, sample_between
+    x0, x1, y0, y1 = _ranges(x_range, y_range)
+    in_y, distinct = _critical_x(sl, x0, x1)
     bounds = [rational_number(x0)] + distinct + [rational_number(x1)]
     cells = []
     for k, (left, right) in enumerate(zip(bounds, bounds[1:])):
         xs = sample_between(left, right)
-        ys = []
-        for f in in_y:
-            ys.extend(_real_roots_between(_univariate(f, 1, xs), y0, y1))
-        ys.sort(key=cmp_to_key(compare_real))
+        ys = [z for z, _ in _sections(in_y, xs, y0, y1)]
         ybounds = [rational_number(y0)] + ys + [rational_number(y1)]
         for below, above in zip(ybounds, ybounds[1:]):
             if compare_real(below, above) == 0:

@@ -84,3 +84,86 @@ def test_plot_borders_reads_text_ranges():
     assert ax.collections, "no border curve drawn in (1/4, 2)^2"
     with pytest.raises(InputError, match="not a number"):
         plot_borders(parameter_slice(FIXED, "a", "b"), ax, ("x", "2"), ("1/4", "2"))
+
+
+def test_lower_cells_lie_on_their_curves_and_count_like_the_engine():
+    """Each arc's sample point is exactly on the curves it names (its Y is a root of f(x_sample, Y)); where
+    that Y is rational the number-field count agrees with the engine's at the same exact point; and the
+    counts on some arc differ from both neighbouring open cells (the border is where the count changes)."""
+    from flint import fmpq_poly
+
+    from p3p_classify.research.slice_cells import lower_cells
+    s = parameter_slice(FIXED, "a", "b")
+    out = lower_cells(s, ("1/2", 1), ("1/2", 1), fibres=False)
+    borders = {str(f): f for f, _ in s.borders}
+    assert out["arcs"] and out["critical_x"]
+    rational_seen = algebraic_seen = 0
+    for arc in out["arcs"]:
+        xs = rational(arc["x_sample"])
+        m = fmpq_poly(arc["y_sample"]["polynomial"])
+        lo, hi = (rational(v) for v in arc["y_sample"]["interval"])
+        assert m.degree() >= 1 and fmpq(1, 2) < hi and lo < 1
+        for name in arc["curves"]:
+            assert _univariate(borders[name], 1, xs) % m == 0, arc
+        if m.degree() == 1:
+            rational_seen += 1
+            y = -m[0] / m[1]
+            res = solve_point(tuple({"p": rational("1/2"), "q": rational("1/3"), "r": rational("1/5"),
+                                     "a": xs, "b": y}[k] for k in "pqrab"))
+            if not res.infinite:
+                assert (arc["n_physical"], arc["n_real"]) == (len(res.solutions), res.n_real), arc
+        else:
+            algebraic_seen += 1
+    assert rational_seen and algebraic_seen
+    # the discriminant curve crosses this rectangle: on its arc two solutions meet (multiplicity 2), so
+    # fewer distinct real solutions than in the open cells beside it
+    cells = partition(s, ("1/2", 1), ("1/2", 1))
+    by_x = {}
+    for c in cells:
+        by_x.setdefault(c["x_sample"], []).append(c["n_real"])
+    double = [arc for arc in out["arcs"] if 2 in (arc["multiplicities"] or ())]
+    assert double and all(arc["n_real"] < max(by_x[arc["x_sample"]]) for arc in double)
+
+
+def test_lower_cells_need_a_parameter_slice():
+    from p3p_classify.research.slice_cells import lower_cells
+    s = parameter_slice(FIXED, "a", "b")
+    with pytest.raises(InputError):
+        lower_cells(s, (1, "1/2"), ("1/2", 1))
+
+
+def test_fibres_over_critical_values_are_exact():
+    """Over each critical value: the 0-D cells name the curves through them -- where two curves meet, their
+    resultant in Y vanishes at the critical X (checked exactly: its minimal polynomial divides it) -- and
+    at a rational critical X the vertical segments' counts are the engine's at the same exact point."""
+    from flint import fmpq_poly
+
+    from p3p_classify.research.slice_cells import lower_cells
+    from p3p_classify.research.slices import _in_x
+    s = parameter_slice(FIXED, "a", "b")
+    out = lower_cells(s, ("1/2", "3/5"), ("1/2", 1))
+    borders = {str(f): f for f, _ in s.borders}
+    assert out["fibres"] and len(out["fibres"]) == len(out["critical_x"])
+    crossings = rational_segments = 0
+    for fibre in out["fibres"]:
+        m = fmpq_poly(fibre["x"]["polynomial"])
+        assert fibre["points"] and len(fibre["segments"]) == len(fibre["points"]) + 1
+        for pt in fibre["points"]:
+            assert pt["curves"], pt
+            lo, hi = (rational(v) for v in pt["y"]["interval"])
+            assert fmpq(1, 2) < lo <= hi < 1
+            for i, f in enumerate(pt["curves"]):
+                for g in pt["curves"][i + 1:]:
+                    crossings += 1
+                    assert _in_x(borders[f].resultant(borders[g], "Y")) % m == 0
+        ends = [pt["y"]["interval"] for pt in fibre["points"]]
+        for seg, left, right in zip(fibre["segments"][1:-1], ends, ends[1:]):
+            assert rational(left[1]) < rational(seg["y_sample"]) < rational(right[0])
+        if m.degree() == 1:
+            x = -m[0] / m[1]
+            for seg in fibre["segments"]:
+                rational_segments += 1
+                res = solve_point((rational("1/2"), rational("1/3"), rational("1/5"), x, rational(seg["y_sample"])))
+                if not res.infinite:
+                    assert (seg["n_physical"], seg["n_real"]) == (len(res.solutions), res.n_real), seg
+    assert crossings and rational_segments
