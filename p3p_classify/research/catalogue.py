@@ -25,6 +25,10 @@ from p3p_classify.table.decomposition import PARAMETERS
 __all__ = ["load", "build", "summary_table", "degenerate_reason", "PATH"]
 
 PATH = "catalogue.jsonl"
+#: strata of :data:`p3p_classify.geometry.generator.UNREACHABLE` whose reason reports an exact search
+#: that found no rational scene, not a proof that none exists ("not found", never "no", in the table)
+SEARCHED_ONLY = ("M (TS3)", "M,I6=0 (TS6)")
+NO_CONSTRUCTION = "real scenes exist; the scene generator has no rational construction"
 ATTEMPTS = 400          # sampler draws per stratum while looking for a realizable instance
 
 
@@ -41,15 +45,21 @@ def _instance(params) -> dict:
 
 
 def _unreachable_reason(stratum: str):
-    """The generator's reason why no rational scene exists on this stratum (or a sub-stratum of one)."""
+    """The generator's reason why it has no rational scene on this stratum (or a sub-stratum of one), and
+    whether that reason proves none exists: ``(reason, proven)``, or ``(None, False)``."""
     from p3p_classify.geometry.generator import UNREACHABLE
     if stratum in UNREACHABLE:
-        return UNREACHABLE[stratum]
+        return UNREACHABLE[stratum], stratum not in SEARCHED_ONLY
     for key, reason in UNREACHABLE.items():
         head = key.split(" (")[0]
         if stratum == head or stratum.startswith(head + ","):
-            return reason
-    return None
+            return reason, key not in SEARCHED_ONLY
+    return None, False
+
+
+def _status(found: bool, proven: bool) -> str:
+    """'yes', 'no' (proven impossible) or 'not found' (searched for, not proven impossible)."""
+    return "yes" if found else "no" if proven else "not found"
 
 
 def _record(stratum: str, sampler, kind: str | None) -> dict:
@@ -75,16 +85,17 @@ def _record(stratum: str, sampler, kind: str | None) -> dict:
     rec["reached"] = realizable is not None
     instance = realizable if realizable is not None else first
     rec.update(_instance(instance) if instance is not None else {"params": None})
-    rec["rational_scene"] = scene
-    if scene is None:
-        rec["rational_scene_reason"] = (_unreachable_reason(stratum)
-                                        or ("no real scene reaches this stratum" if realizable is None else
-                                            "real scenes exist; the scene generator has no rational construction"))
-    else:
-        rec["rational_scene_reason"] = None
+    degenerate = degenerate_reason(tuple(classify_point(first).sets)) if first is not None else None
     rec["unreachable_reason"] = None if realizable is not None else (
-        (degenerate_reason(tuple(classify_point(first).sets)) if first is not None else None)
-        or f"no realizable instance in {ATTEMPTS} exact draws; they fail: " + ", ".join(sorted(failed)))
+        degenerate or f"no realizable instance in {ATTEMPTS} exact draws; they fail: " + ", ".join(sorted(failed)))
+    rec["real_scene_status"] = _status(realizable is not None, degenerate is not None)
+    rec["rational_scene"] = scene
+    reason, proven = (None, True) if scene is not None else _unreachable_reason(stratum)
+    if reason is None and scene is None:
+        reason, proven = (("no real scene reaches this stratum", degenerate is not None) if realizable is None
+                          else (NO_CONSTRUCTION, False))
+    rec["rational_scene_reason"] = reason
+    rec["rational_scene_status"] = _status(scene is not None, proven)
     return rec
 
 
@@ -105,7 +116,8 @@ def _reuse_set_instances(rows, set_rows) -> None:
             if name in reached:
                 src = reached[name]
                 rec.update({k: src[k] for k in src if k not in ("stratum", "generator_kind", "rational_scene",
-                                                                  "rational_scene_reason", "pieces")})
+                                                                  "rational_scene_reason", "rational_scene_status",
+                                                                  "pieces")})
                 break
 
 
@@ -174,13 +186,22 @@ def _set_records(decisions) -> list[dict]:
         else:
             rec["params"] = None
         rec["rational_scene"] = src["rational_scene"] if with_scene else None
-        why = degenerate_reason(key) or next((r for k, r in UNREACHABLE.items() if all(n in k for n in key)), None)
+        # every piece is decided exactly, so "no real scene" is proven here; a rational scene is proven
+        # impossible only by a degenerate set, no point at all, or a proven reason of the generator
+        why, proven = degenerate_reason(key), True
+        if why is None:
+            found = next(((k, r) for k, r in UNREACHABLE.items() if all(n in k for n in key)), None)
+            if found is not None:
+                why, proven = found[1], found[0] not in SEARCHED_ONLY
         if all(r["status"] == "empty" for r in recs):
-            why = "no parameter point, real or complex, has these sets"
-        rec["rational_scene_reason"] = None if with_scene else (
-            why or ("no real scene reaches these sets" if not reached else
-                    "real scenes exist; the scene generator has no rational construction for these sets"))
+            why, proven = "no parameter point, real or complex, has these sets", True
+        if why is None:
+            why, proven = (("no real scene reaches these sets", True) if not reached
+                           else (NO_CONSTRUCTION + " for these sets", False))
+        rec["rational_scene_reason"] = None if with_scene else why
+        rec["rational_scene_status"] = _status(bool(with_scene), proven)
         rec["unreachable_reason"] = None if reached else _combination_reason(recs)
+        rec["real_scene_status"] = _status(bool(reached), True)
         rec["pieces"] = [{k: r[k] for k in ("zero", "nonzero", "status", "reason", "witness")} for r in recs]
         rows.append(rec)
     return rows
@@ -239,8 +260,11 @@ def summary_table(rows=None) -> str:
             counts = "-"
         else:
             counts = f"{r.get('n_physical')} / {r.get('n_real')} / {r.get('n_complex')}"
-        rational = "yes" if r["rational_scene"] else "no: " + (r["rational_scene_reason"] or "")
-        reached = "yes" if r["reached"] else "no: " + (r["unreachable_reason"] or "")
+        rational, reached = r["rational_scene_status"], r["real_scene_status"]
+        if rational != "yes":
+            rational += ": " + (r["rational_scene_reason"] or "")
+        if reached != "yes":
+            reached += ": " + (r["unreachable_reason"] or "")
         cells = [r["stratum"], reached, str(r.get("components", "-")), counts, str(r.get("multiplicities", "-")),
                  rational, _piece_counts(r)]
         out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")

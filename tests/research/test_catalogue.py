@@ -158,3 +158,20 @@ def test_the_docs_show_the_current_summary_table():
     table = catalogue.summary_table()
     for doc in ("docs/research.md", "README.md"):
         assert table in (root / doc).read_text(encoding="utf-8"), f"{doc}: regenerate the table from summary_table()"
+
+
+def test_no_means_proven_and_not_found_means_searched():
+    # a row may say "no" only with a proof; a search that found nothing says "not found"
+    from p3p_classify.research.catalogue import NO_CONSTRUCTION, SEARCHED_ONLY
+    rows = catalogue.load()
+    for r in rows:
+        assert r["rational_scene_status"] == ("yes" if r["rational_scene"] else r["rational_scene_status"])
+        if r["rational_scene"] is None and NO_CONSTRUCTION in (r["rational_scene_reason"] or ""):
+            assert r["rational_scene_status"] == "not found", r["stratum"]
+        if r["stratum"] in SEARCHED_ONLY:
+            assert r["rational_scene_status"] == "not found", r["stratum"]
+        if "draws" in (r["unreachable_reason"] or ""):
+            assert r["real_scene_status"] == "not found", r["stratum"]
+    by = {r["stratum"]: r for r in rows}
+    assert by["b=0"]["rational_scene_status"] == "no" and by["seed I0=0"]["rational_scene_status"] == "no"
+    assert by["sets TS2+TS15"]["real_scene_status"] == "no"
