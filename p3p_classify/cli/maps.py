@@ -74,15 +74,23 @@ def cmd_map(ns) -> int:
             slice_ = _slice(fixed, ns.x[0], ns.y[0])
         if ns.borders:
             write_text(ns.borders, json.dumps(_border_list(slice_), indent=2) + "\n")
+        if ns.lower_cells and not ns.partition:
+            raise InputError("--lower-cells goes with --partition")
         if ns.partition:
             if ns.scheduler:
                 raise InputError("--scheduler spreads the rows of the grid; --partition runs in this process")
             from p3p_classify.research.slices import partition
             cells = partition(slice_, ns.x[1:3], ns.y[1:3], progress=progress_bar(show))
-            write_text(ns.output, json.dumps({"x": ns.x[0], "y": ns.y[0], "fixed": fixed,
-                                              "borders": _border_list(slice_), "cells": cells}, indent=1) + "\n")
-            print(f"map: certified partition with {len(cells)} open cells, {len(slice_.borders)} border curves",
-                  file=sys.stderr)
+            out = {"x": ns.x[0], "y": ns.y[0], "fixed": fixed, "borders": _border_list(slice_), "cells": cells}
+            lower = ""
+            if ns.lower_cells:
+                from p3p_classify.research.slice_cells import lower_cells
+                out.update(lower_cells(slice_, ns.x[1:3], ns.y[1:3], fibres=ns.lower_cells == "all"))
+                lower = f", {len(out['arcs'])} arcs over {len(out['critical_x'])} critical values" + (
+                    f", {sum(len(f['points']) for f in out['fibres'])} points" if ns.lower_cells == "all" else "")
+            write_text(ns.output, json.dumps(out, indent=1) + "\n")
+            print(f"map: certified partition with {len(cells)} open cells{lower}, {len(slice_.borders)} border "
+                  "curves", file=sys.stderr)
             return 0
         m = count_map(fixed, (ns.x[0], ns.x[1], ns.x[2], nx), (ns.y[0], ns.y[1], ns.y[2], ny), ns.count,
                       progress=progress_bar(show), mapper=scheduler_map(ns.scheduler))
@@ -119,6 +127,10 @@ def add_commands(sub) -> None:
     mp.add_argument("--partition", action="store_true",
                     help="instead of the grid, write (to -o, JSON) the certified partition: the open cells of "
                          "constant count, each with an exact sample point and its counts")
+    mp.add_argument("--lower-cells", choices=("arcs", "all"), default=None,
+                    help="with --partition, also the lower-dimensional cells (parameter slices): 'arcs' the arcs "
+                         "of the border curves and the critical values, 'all' also the points and vertical "
+                         "segments over each critical value (slower); counts exact at each cell's sample point")
     mp.add_argument("--progress", choices=("auto", "always", "never"), default="auto",
                     help="progress bar on stderr (auto: when stderr is a terminal)")
     add_scheduler_argument(mp)          # one task per row of the grid

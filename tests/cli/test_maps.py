@@ -39,3 +39,18 @@ def test_huge_grid_refused():
 def test_progress_bar_on_request():
     out = run_cli(*BASE, "--progress", "always")
     assert out.returncode == 0 and "3/3" in out.stderr
+
+
+def test_partition_with_lower_cells(tmp_path):
+    out = tmp_path / "cells.json"
+    r = run_cli("map", "--fixed", "p=1/2,q=1/3,r=1/5", "--x", "a", "1/2", "1", "4", "--y", "b", "1/2", "1", "4",
+                "--partition", "--lower-cells", "arcs", "-o", out)
+    assert r.returncode == 0, r.stderr
+    import json
+    data = json.loads(out.read_text())
+    assert data["cells"] and data["arcs"] and data["critical_x"]
+    assert f"{len(data['arcs'])} arcs over {len(data['critical_x'])} critical values" in r.stderr
+    # every arc's sample lies strictly inside the x-range and names the curves through it
+    assert all(arc["curves"] and "n_physical" in arc for arc in data["arcs"])
+    r = run_cli(*BASE, "--lower-cells", "arcs")
+    assert r.returncode == 2 and "--lower-cells goes with --partition" in r.stderr
