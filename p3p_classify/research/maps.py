@@ -8,7 +8,9 @@ interpolation, no float decides a count.  ``count`` chooses what a cell holds:
 * ``complex``: distinct complex solutions;
 * ``multiple``: solutions of multiplicity >= 2 (the danger cylinder shows up here).
 
-A cell on a curve of solutions holds None and is listed in ``infinite``.
+A cell whose solutions form a curve is listed in ``infinite``; it holds None (infinitely many),
+except for the physical count when no curve has a physical point: then the curve lies outside the
+physical region and the cell holds the number of isolated physical solutions.
 
 >>> m = count_map({"p": 0, "q": "1/2", "r": 0}, ("a", 0, 1, 3), ("b", "1/3", 1, 3))
 >>> m.x_values, m.counts[0]
@@ -50,7 +52,7 @@ class CountMap:
     infinite: list = field(default_factory=list)
 
     def to_csv(self) -> str:
-        """One row per cell: x, y, count (empty on a curve), components."""
+        """One row per cell: x, y, count (empty when infinite), components."""
         rows = [f"{self.x_name},{self.y_name},{self.count},components"]
         for j, yv in enumerate(self.y_values):
             for i, xv in enumerate(self.x_values):
@@ -87,7 +89,10 @@ class CountMap:
 
 def _cell(res, count: str):
     if res.infinite:
-        return None
+        # a curve of solutions: infinitely many real and complex ones; the physical count stays
+        # finite (the isolated physical solutions) when no curve meets the physical region
+        from p3p_classify.research.curves import engine_counts
+        return engine_counts(res)["n_physical"] if count == "physical" else None
     if count == "physical":
         return len(res.solutions)
     if count == "real":

@@ -12,6 +12,7 @@ from __future__ import annotations
 from flint import fmpq, fmpq_poly
 
 from p3p_classify.errors import InputError
+from p3p_classify.exact.precision import next_precision
 from p3p_classify.research.slices import Slice, _critical_x, _ranges, _sections
 
 __all__ = ["lower_cells"]
@@ -126,7 +127,6 @@ def _real_roots_in(K, F, y0: fmpq, y1: fmpq) -> list:
     """The real roots of the squarefree F in K[Y] strictly inside (y0, y1), as disjoint rational
     intervals [lo, hi] in increasing order (certified: arb isolation, refined until each real root's
     interval excludes y0 and y1 or an exact evaluation shows the root is y0 or y1)."""
-    from p3p_classify.errors import PrecisionError
     from p3p_classify.exact.algebraic import arb_interval
     from p3p_classify.research import numberfield as nf
     at_end = [e for e in (y0, y1) if K.sign(_eval_rational(K, F, e)) == 0]
@@ -134,7 +134,7 @@ def _real_roots_in(K, F, y0: fmpq, y1: fmpq) -> list:
     while True:
         decided, out = True, []
         for i in range(len(roots)):
-            real = nf._is_real(i, roots)
+            real = nf._is_real(i, roots, prec)
             if real is None:
                 decided = False
                 break
@@ -150,10 +150,8 @@ def _real_roots_in(K, F, y0: fmpq, y1: fmpq) -> list:
                 out.append((lo, hi))
         if decided:
             return sorted(out)
-        prec *= 2
-        if prec > nf.MAX_PREC:
-            raise PrecisionError("could not isolate the border roots over a critical value")
-        roots, _ = nf._isolate_at(K, F, prec)
+        roots, prec = nf._isolate(K, F, next_precision(prec, "isolating the border roots over a critical value"),
+                                  tol=True)
 
 
 def _eval_rational(K, F, y: fmpq) -> fmpq_poly:
@@ -169,14 +167,13 @@ def _vanishes_in(K, g, lo: fmpq, hi: fmpq) -> bool:
     g's roots are roots of F, and F's isolating box over [lo, hi] holds only that one root of F; so g
     vanishes there iff some root of g's squarefree part is certified real with its interval inside
     [lo, hi].  Each real root's interval is refined until it lies inside [lo, hi] or misses it."""
-    from p3p_classify.errors import PrecisionError
     from p3p_classify.exact.algebraic import arb_interval
     from p3p_classify.research import numberfield as nf
     h = nf._trim(_squarefree(K, g))
     if len(h) <= 1:
         return False
     hr, prec = nf._isolate(K, h)
-    while prec <= nf.MAX_PREC:
+    while True:
         undecided = False
         for i in range(len(hr)):
             if not hr[i].imag.contains(0):
@@ -184,15 +181,13 @@ def _vanishes_in(K, g, lo: fmpq, hi: fmpq) -> bool:
             a, b = arb_interval(hr[i].real)
             if b < lo or hi < a:
                 continue
-            real = nf._is_real(i, hr)
+            real = nf._is_real(i, hr, prec)
             if real and lo <= a and b <= hi:
                 return True
             undecided = True
         if not undecided:
             return False
-        prec *= 2
-        hr, _ = nf._isolate_at(K, h, prec)
-    raise PrecisionError("could not decide which border curves meet at a point")
+        hr, prec = nf._isolate(K, h, next_precision(prec, "deciding which border curves meet at a point"), tol=True)
 
 
 def _at_y(P, ys: fmpq):

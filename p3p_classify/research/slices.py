@@ -314,9 +314,10 @@ def _count_at(sl: Slice, xs: fmpq, ys: fmpq) -> dict:
     if sl.kind == "parameters":
         from p3p_classify.engine.solve import solve_point
         point = dict(sl.fixed, **{sl.x_name: xs, sl.y_name: ys})
+        from p3p_classify.research.curves import engine_counts
         res = solve_point(tuple(point[k] for k in PARAMETERS))
-        return {"n_physical": None if res.infinite else len(res.solutions),
-                "n_real": None if res.infinite else res.n_real, "curve": bool(res.infinite),
+        counts = engine_counts(res)     # "curve": a curve of solutions with physical points
+        return {"n_physical": counts["n_physical"], "n_real": counts["n_real"], "curve": counts["curve"],
                 "components": list(res.components)}
     from p3p_classify.geometry.scenes import circumcircle
     from p3p_classify.research.camera_maps import count_cell

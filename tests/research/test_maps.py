@@ -58,3 +58,14 @@ def test_map_command_writes_csv_and_png(tmp_path):
     assert out.returncode == 0, out.stderr
     assert csv.read_text().count("\n") == 31 and png.stat().st_size > 1000
     assert "map: 30 cells" in out.stderr
+
+
+def test_a_curve_outside_the_physical_region_keeps_the_physical_count():
+    # at p = q = r = -1, a = b = 1 the solutions are the line x + y + 1 = 0 (no point with x, y > 0)
+    # and the isolated physical solution (1, 1): one physical solution, infinitely many real ones
+    from p3p_classify import solve
+    res = solve(-1, -1, -1, 1, 1)
+    assert res.infinite and not any(c.physical for c in res.curves) and len(res.solutions) == 1
+    m = count_map({"r": -1, "a": 1, "b": 1}, ("p", -2, 0, 3), ("q", -2, 0, 3))
+    assert m.infinite == [(-1, -1)] and m.counts[1][1] == 1
+    assert count_map({"r": -1, "a": 1, "b": 1}, ("p", -2, 0, 3), ("q", -2, 0, 3), "real").counts[1][1] is None
