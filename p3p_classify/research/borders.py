@@ -7,7 +7,7 @@ E_red its squarefree part and ``A y + B = a2 P2 - b2 P1`` the first subresultant
 the borders of one projection are
 
 * c (the shear's leading coefficient), lc_u(E) (a solution goes to infinity or the solution set
-  becomes a curve), disc_u(E_red) (solutions meet), Res_u(E_red, A) (two solutions over one projection);
+  becomes a curve), disc_u(E_red) (solutions meet, or two share a projection), Res_u(E_red, A) (two solutions over one projection);
 
 and, for every projection, the eliminants of {P1, P2, x}, {P1, P2, y} and {P1, P2, V} (a solution
 passes through x = 0, y = 0, v = 0).  Off the union the distinct complex, real and physical counts are
@@ -22,7 +22,7 @@ from p3p_classify.research.numberfield import SHEARS
 __all__ = ["border_groups", "parameter_context"]
 
 PROJECTION = ("leading coefficient of the shear", "a solution goes to infinity or the solution set becomes a curve",
-              "discriminant of the eliminant (solutions meet)", "two solutions over one projection")
+              "discriminant of the eliminant (solutions meet or share a projection)", "two solutions over one projection")
 
 
 def parameter_context(names: tuple):

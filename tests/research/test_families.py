@@ -85,7 +85,7 @@ def test_irrational_critical_value_matches_a_rational_neighbourhood_of_the_numbe
     assert fam.proven and fam.critical
     for left, c, right in zip(fam.intervals, fam.critical, fam.intervals[1:]):
         assert c.t.rational is None or c.n_complex is not None
-        if "discriminant of the eliminant (solutions meet)" in c.reasons and c.n_complex is not None:
+        if "discriminant of the eliminant (solutions meet or share a projection)" in c.reasons and c.n_complex is not None:
             assert c.n_complex <= max(left.n_complex, right.n_complex)
 
 
