@@ -7,7 +7,8 @@ E_red its squarefree part and ``A y + B = a2 P2 - b2 P1`` the first subresultant
 the borders of one projection are
 
 * c (the shear's leading coefficient), lc_u(E) (a solution goes to infinity or the solution set
-  becomes a curve), disc_u(E_red) (solutions meet, or two share a projection), Res_u(E_red, A) (two solutions over one projection);
+  becomes a curve), disc_u(E_red) (solutions meet, or two share a projection), Res_u(E_red, A)
+  (two solutions over one projection);
 
 and, for every projection, the eliminants of {P1, P2, x}, {P1, P2, y} and {P1, P2, V} (a solution
 passes through x = 0, y = 0, v = 0).  Off the union the distinct complex, real and physical counts are

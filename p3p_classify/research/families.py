@@ -270,17 +270,21 @@ def plot_family(fam: Family, ax=None):
     span = (max(xs) - min(xs)) if len(xs) > 1 else 2.0
     left = xs[0] - 0.15 * span if xs else -1.0
     right = xs[-1] + 0.15 * span if xs else 1.0
-    for key, colour in (("n_real", "tab:blue"), ("n_physical", "tab:red")):
+    # n_real drawn wide and pale under n_physical, so that where the two counts are equal both show
+    for key, colour, lw, ms in (("n_real", "tab:blue", 5, 7), ("n_physical", "tab:red", 2, 4)):
         for iv in fam.intervals:
             lo = float(iv.lo) if iv.lo is not None else left
             hi = float(iv.hi) if iv.hi is not None else right
             v = getattr(iv, key)
             if v is not None:
-                ax.plot([lo, hi], [v, v], color=colour, lw=2, label=key if iv is fam.intervals[0] else None)
+                ax.plot([lo, hi], [v, v], color=colour, lw=lw, alpha=0.45 if key == "n_real" else 1,
+                        label=key if iv is fam.intervals[0] else None, solid_capstyle="butt")
         for c in fam.critical:
             v = getattr(c, key)
             if v is not None:
-                ax.plot([float(c.t)], [v], "o", color=colour, ms=4)
+                ax.plot([float(c.t)], [v], "o", color=colour, ms=ms, alpha=0.45 if key == "n_real" else 1)
+    from matplotlib.ticker import MaxNLocator
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))       # counts are integers
     for x in xs:
         ax.axvline(x, color="grey", lw=0.5, ls=":")
     ax.set_xlabel("t")
