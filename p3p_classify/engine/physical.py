@@ -36,7 +36,7 @@ from p3p_classify.exact.precision import BASE_PREC, precision
 from p3p_classify.table.formulas import v_in_y, v_value
 
 __all__ = ["SCENE_CONDITIONS", "scene_conditions", "realizability", "physical_verdict", "is_physical",
-           "ball_physical", "curve_is_physical", "table1_check"]
+           "ball_physical", "curve_is_physical", "line_is_physical", "table1_check"]
 
 #: the parameter conditions of a real scene, in the order they are reported
 SCENE_CONDITIONS = ("angles_in_open_interval", "gram_determinant_nonnegative", "sides_positive",
@@ -104,56 +104,89 @@ def curve_is_physical(curve, r) -> bool:
 
     The common factor of p1 and p2 is always a line (two proportional conics would need equal
     constant terms 1 = 1 and then -a = 1 - b, 1 - a = -b at once; see derive's
-    ``check_curve_is_a_line``), so a curve of higher degree is an internal error.  On the line,
-    t -> (x(t), y(t)) with rational coefficients, x > 0 and y > 0 cut out an open interval of t with
-    rational (or infinite) ends, and v restricted to the line is a quadratic w(t): the question is
-    whether w > 0 somewhere on that interval, decided with rationals only (:func:`_positive_somewhere`).
+    ``check_curve_is_a_line``), so a curve of higher degree is an internal error.  The line is
+    decided by :func:`line_is_physical`.
     """
     if curve.total_degree() != 1:
         raise InternalError(f"a curve of solutions of degree {curve.total_degree()} ({curve}): the table "
                             "proves that p1 and p2 share lines only")
-    d = curve.to_dict()
-    al, be, ga = (fmpq(d.get(e, 0)) for e in ((1, 0), (0, 1), (0, 0)))
-    if be != 0:             # x = t, y = -(al t + ga) / be
-        x0, dx, y0, dy = fmpq(0), fmpq(1), -ga / be, -al / be
-    else:                   # x = -ga / al, y = t
-        x0, dx, y0, dy = -ga / al, fmpq(0), fmpq(0), fmpq(1)
-    lo = hi = None          # the open interval (lo, hi) of t with x(t) > 0, y(t) > 0; None: unbounded
-    for c0, c1 in ((x0, dx), (y0, dy)):
-        if c1 == 0:
-            if c0 <= 0:
-                return False
-            continue
-        end = -c0 / c1
-        if c1 > 0:
-            lo = end if lo is None else max(lo, end)
-        else:
-            hi = end if hi is None else min(hi, end)
-    if lo is not None and hi is not None and lo >= hi:
-        return False
-    return _positive_somewhere(v_value(fmpq_poly([x0, dx]), fmpq_poly([y0, dy]), fmpq(r)), lo, hi)
+    coeffs = dict(zip(curve.monoms(), curve.coeffs()))
+    zero = _ZERO
+    al, be, ga = coeffs.get((1, 0), zero), coeffs.get((0, 1), zero), coeffs.get((0, 0), zero)
+    m = int(al.q)
+    m = m * int(be.q) // _gcd(m, int(be.q))
+    m = m * int(ga.q) // _gcd(m, int(ga.q))
+    return line_is_physical(*(int(v.p) * (m // int(v.q)) for v in (al, be, ga)), r)
 
 
-def _positive_somewhere(w: fmpq_poly, lo, hi) -> bool:
-    """Is w(t) > 0 for some t in the open interval (lo, hi)?  w of degree <= 2; None ends are infinite.
+_ZERO = fmpq(0)
 
-    w > 0 somewhere exactly when its supremum there is > 0.  A concave w with its vertex inside
-    reaches the supremum at the vertex; otherwise w is monotone or convex on the interval and the
-    supremum is the larger of its limits at the two ends.
+
+def line_is_physical(A: int, B: int, G: int, r) -> bool:
+    """Exactly: does the line A x + B y + G = 0 (integers, A or B nonzero) have a point with x, y, v > 0?
+
+    All in integers (r = rn / rd with rd > 0).  With B != 0 (made > 0): x = t, y = -(A t + G) / B, so
+    x > 0 and y > 0 cut out an open interval of t with rational (or infinite) ends, and B^2 rd v = w(t) =
+    w2 t^2 + w1 t + w0 with w2 = rd (A^2 + B^2) + rn A B, w1 = G (2 rd A + rn B), w0 = rd G^2.  With
+    B = 0 (A > 0): x = -G / A, y = t > 0 and A^2 rd v = rd A^2 t^2 + rn A G t + rd G^2.  Whether w > 0
+    somewhere on the interval: :func:`_positive_somewhere`.
     """
-    if w == 0:
+    r = fmpq(r)
+    rn, rd = int(r.p), int(r.q)
+    if B != 0:
+        if B < 0:
+            A, B, G = -A, -B, -G
+        lo, hi = (0, 1), None                  # t > 0; y > 0 is A t + G < 0
+        if A > 0:
+            hi = (-G, A)
+        elif A < 0:
+            lo = _larger((0, 1), (G, -A))       # t > -G / A = G / (-A)
+        elif G >= 0:
+            return False
+        if hi is not None and _compare(lo, hi) >= 0:
+            return False
+        w = (rd * G * G, G * (2 * rd * A + rn * B), rd * (A * A + B * B) + rn * A * B)
+    else:
+        if A < 0:
+            A, G = -A, -G
+        if G >= 0:                              # x = -G / A <= 0
+            return False
+        lo, hi = (0, 1), None
+        w = (rd * G * G, rn * A * G, rd * A * A)
+    return _positive_somewhere(w, lo, hi)
+
+
+def _compare(u: tuple, v: tuple) -> int:
+    """Sign of u - v for fractions (n, d), d > 0."""
+    c = u[0] * v[1] - v[0] * u[1]
+    return (c > 0) - (c < 0)
+
+
+def _larger(u: tuple, v: tuple) -> tuple:
+    return u if _compare(u, v) >= 0 else v
+
+
+def _positive_somewhere(w: tuple, lo, hi) -> bool:
+    """Is w(t) = w0 + w1 t + w2 t^2 > 0 for some t in the open interval (lo, hi)?  ``w`` = (w0, w1, w2),
+    integers; the ends are fractions (n, d) with d > 0, or None (infinite).
+
+    w > 0 somewhere exactly when its supremum there is > 0.  A concave w with its vertex -w1 / (2 w2)
+    inside reaches the supremum there, w1^2 - 4 w0 w2 over -4 w2 > 0 (so: is w1^2 - 4 w0 w2 > 0); otherwise
+    w is monotone or convex on the interval and the supremum is the larger of its limits at the two ends.
+    """
+    w0, w1, w2 = w
+    deg = 2 if w2 != 0 else 1 if w1 != 0 else 0 if w0 != 0 else None
+    if deg is None:
         return False
-    deg = w.degree()
-    if deg > 2:
-        raise InternalError(f"v on a line has degree {deg} > 2")
-    if deg == 2 and w[2] < 0:
-        t = -w[1] / (2 * w[2])
-        if (lo is None or lo < t) and (hi is None or t < hi):
-            return w(t) > 0
+    if deg == 2 and w2 < 0:
+        t = (w1, -2 * w2)                                 # -w1 / (2 w2), denominator > 0
+        if (lo is None or _compare(lo, t) < 0) and (hi is None or _compare(t, hi) < 0):
+            return w1 * w1 - 4 * w0 * w2 > 0
 
     def limit_positive(end, direction):     # direction +1: t -> +infinity, -1: t -> -infinity
         if end is not None:
-            return w(end) > 0
+            n, d = end                      # d^2 w(n / d)
+            return w0 * d * d + w1 * n * d + w2 * n * n > 0
         return (w[deg] * direction ** deg) > 0
     return limit_positive(lo, -1) or limit_positive(hi, 1)
 

@@ -16,9 +16,9 @@ from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, ConditionValues, classify_point
 from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
-from p3p_classify.engine.physical import curve_is_physical, is_physical, realizability, table1_check
+from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
+from p3p_classify.engine.specialise import conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
@@ -27,7 +27,7 @@ from p3p_classify.exact.bivariate import in_y, inverse_mod
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
-from p3p_classify.table.polynomials import condition_value, es_polynomials
+from p3p_classify.table.polynomials import XY as _XY, condition_value, es_polynomials
 
 __all__ = ["Solution", "SolveResult", "solve", "solve_point", "es_polynomials", "CertifiedPoint", "Curve"]
 
@@ -360,10 +360,55 @@ def _merge(points: list[Point]) -> list[Point]:
     return out
 
 
+def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult | None:
+    """The result where an applying set [f(x), FREE] with f linear makes the line x = c a curve of
+    solutions and there is no isolated solution; None otherwise (the general route decides).
+
+    Decided exactly, without a gcd or a set walk: x - c divides the conic A x^2 + B x y + C y^2 + D x
+    + E y + F exactly when C = 0, E = -c B and F = -c (D + c A), with cofactor A x + B y + (D + c A).
+    Then p1 = (x - c) H1, p2 = (x - c) H2 and the isolated solutions are the points of H1 = H2 = 0 off
+    the line: none when the lines H1, H2 are parallel and distinct, or cross on x = c.  (Equal lines
+    would make p1, p2 proportional: left to the general route, as is an isolated point, whose sets
+    the walk names.)  The gcd of p1, p2 is then x - c (monic, as flint's gcd and factorisation give it).
+    """
+    for ts in cls.triangular_sets:
+        fx, gy = ts.chain
+        if gy == FREE and fx != FREE:
+            break
+    else:
+        return None
+    f = univariate_at(fx, params, values)
+    if f.degree() != 1:
+        return None
+    c = -f[0] / f[1]
+    lines = []
+    for name in ("p1", "p2"):
+        A, B, C, D, E, F = conic_at(name, params)
+        gamma = D + c * A
+        if C != 0 or E != -c * B or F != -c * gamma:
+            return None
+        lines.append((A, B, gamma))
+    (a1, b1, g1), (a2, b2, g2) = lines
+    det = a1 * b2 - a2 * b1
+    if det == 0:
+        if a1 * g2 == a2 * g1 and b1 * g2 == b2 * g1:
+            return None
+    elif b1 * g2 - b2 * g1 != c * det:
+        return None
+    line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
+    result = SolveResult(params, cls, [], True)
+    result.curves = [Curve(line, line_is_physical(int(c.q), 0, -int(c.p), params[2]))]
+    result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + result.curves[0])
+    return result
+
+
 def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     """The general route: every applying set, exact factorisation, exact multiplicities."""
-    collected, infinite = [], False
     values = cls.values if isinstance(cls.values, ConditionValues) else None
+    quick = _vertical_curve(params, cls, values)
+    if quick is not None:
+        return quick
+    collected, infinite = [], False
     found: dict = {}
     for ts in cls.triangular_sets:
         pts, curve = _solve_set(ts, params, values, found)
