@@ -17,12 +17,15 @@ which conditions vanish, so that decision is cached per zero pattern.
 """
 from __future__ import annotations
 
+import ast
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 from flint import fmpq
 
+from p3p_classify.engine.specialise import parameter_integers
+from p3p_classify.errors import InternalError
 from p3p_classify.table.decomposition import CONDITIONS, PARAMETERS, TABLE, TriangularSet
 from p3p_classify.exact.rationals import to_rationals
 from p3p_classify.table.polynomials import integer_evaluator
@@ -134,15 +137,83 @@ class Classification:
         return [TABLE_BY_NAME[n] for n in self.sets]
 
 
-_EMPTY = frozenset()
+def _fold(node, known: dict):
+    """``node`` (an expression of the evaluator's straight-line code) with the names of ``known`` replaced by
+    their values (a constant or a name) and constants folded: x*0 = 0, x*1 = x, x + 0 = x, 0 - x = -x."""
+    if isinstance(node, ast.Name):
+        return known.get(node.id, node)
+    if isinstance(node, ast.Constant):
+        return node
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        v = _fold(node.operand, known)
+        return ast.Constant(-v.value) if isinstance(v, ast.Constant) else ast.UnaryOp(ast.USub(), v)
+    if not isinstance(node, ast.BinOp) or not isinstance(node.op, (ast.Mult, ast.Add, ast.Sub)):
+        raise InternalError(f"unexpected code in the condition evaluator: {ast.unparse(node)}")
+    left, right = _fold(node.left, known), _fold(node.right, known)
+    lc = left.value if isinstance(left, ast.Constant) else None
+    rc = right.value if isinstance(right, ast.Constant) else None
+    if lc is not None and rc is not None:
+        return ast.Constant(lc * rc if isinstance(node.op, ast.Mult) else lc + rc if isinstance(node.op, ast.Add)
+                            else lc - rc)
+    if isinstance(node.op, ast.Mult):
+        if lc == 0 or rc == 0:
+            return ast.Constant(0)
+        if lc == 1 or rc == 1:
+            return right if lc == 1 else left
+    elif rc == 0:
+        return left
+    elif lc == 0:
+        return right if isinstance(node.op, ast.Add) else ast.UnaryOp(ast.USub(), right)
+    return ast.BinOp(left, node.op, right)
+
+
+@lru_cache(maxsize=32)
+def _evaluator_for(zero: tuple):
+    """The condition evaluator's integer code (``_evaluate(V0, .., V4, den)``) with the parameters at the
+    positions ``zero`` known to be 0: their terms dropped by constant folding, dead lines removed (a stratum's
+    own, shorter code; the same integers)."""
+    ev = condition_evaluator()
+    if not zero:
+        return ev._evaluate
+    fn = ast.parse(ev.source).body[0]
+    known = {f"V{k}": ast.Constant(0) for k in zero}
+    body = []
+    for stmt in fn.body:
+        if isinstance(stmt, ast.Assign):
+            value = _fold(stmt.value, known)
+            if isinstance(value, (ast.Constant, ast.Name)):
+                known[stmt.targets[0].id] = value
+            else:
+                body.append(ast.Assign(stmt.targets, value))
+        else:
+            body.append(ast.Return(ast.Tuple([_fold(e, known) for e in stmt.value.elts], ast.Load())))
+    used, kept = set(), []
+    for stmt in reversed(body):             # dead lines out
+        if isinstance(stmt, ast.Return) or stmt.targets[0].id in used:
+            kept.append(stmt)
+            used.update(n.id for n in ast.walk(stmt.value) if isinstance(n, ast.Name))
+    fn.body = kept[::-1]
+    module = ast.fix_missing_locations(ast.Module([fn], []))
+    ns: dict = {}
+    exec(compile(module, f"<table conditions, parameters {zero} zero>", "exec"), ns)  # noqa: S102 - our own code
+    return ns["_evaluate"]
+
+
+_DECIDED: dict = {}       # bytes(is each condition nonzero) -> _decide's answer (a few hundred patterns at most)
 
 
 def classify_point(params: tuple) -> Classification:
     """:func:`classify` for parameters already read as a tuple of fmpq."""
     ev = condition_evaluator()
-    den, ints = ev.evaluate(params)
-    zero = _EMPTY if 0 not in ints else frozenset(n for n, v in zip(ev.names, ints) if v == 0)
-    sets, components, vanishing, reasons = _decide(zero)
+    den, V, zp = parameter_integers(params)
+    ints = _evaluator_for(zp)(*V, den)
+    key = bytes(map(bool, ints))
+    decided = _DECIDED.get(key)
+    if decided is None:
+        if len(_DECIDED) >= 4096:
+            _DECIDED.clear()
+        decided = _DECIDED[key] = _decide(frozenset(n for n, v in zip(ev.names, ints) if v == 0))
+    sets, components, vanishing, reasons = decided
     return Classification(params, ConditionValues(den, ints, ev), list(sets), list(components), list(vanishing),
                           dict(reasons))
 

@@ -397,6 +397,7 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         return None
     line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
     result = SolveResult(params, cls, [], True)
+    result._solutions = []                  # no isolated solution
     result.curves = [Curve(line, line_is_physical(int(c.q), 0, -int(c.p), params[2]))]
     result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + result.curves[0])
     return result

@@ -24,7 +24,7 @@ from flint import fmpq_poly
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
 __all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "is_es_resultant", "es_in_y", "es_mpolys", "as_mpoly",
-           "equivalent_y_equation", "integer_rows"]
+           "equivalent_y_equation", "integer_rows", "parameter_integers"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -80,22 +80,32 @@ _LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: 
                                           # reference, read and replaced at once: safe across threads)
 
 
-def _integers(params):
+def parameter_integers(params):
+    """``(den, (P, Q, R, A, B), zero)``: a common denominator den > 0 of the parameters, the integers den p, ..,
+    den b (flint integers from :data:`~p3p_classify.table.polynomials.FLINT_FROM_BITS` bits of denominators
+    on, as the classifier's evaluator), and the positions of the zero ones (the last point's, reused)."""
     last = _LAST_POINT[0]
     if last[0] is params:
         return last[1]
     v0, v1, v2, v3, v4 = params
-    qs = (v0.q, v1.q, v2.q, v3.q, v4.q)
-    if sum(q.bit_length() for q in qs) >= FLINT_FROM_BITS:
-        den = qs[0].lcm(qs[1]).lcm(qs[2]).lcm(qs[3]).lcm(qs[4])
-        ints = tuple(v.p * (den // q) for v, q in zip(params, qs))
+    d0, d1, d2, d3, d4 = v0.q, v1.q, v2.q, v3.q, v4.q
+    if d0.bit_length() + d1.bit_length() + d2.bit_length() + d3.bit_length() + d4.bit_length() \
+            >= FLINT_FROM_BITS:
+        den = d0.lcm(d1).lcm(d2).lcm(d3).lcm(d4)
+        ints = (v0.p * (den // d0), v1.p * (den // d1), v2.p * (den // d2), v3.p * (den // d3), v4.p * (den // d4))
     else:
-        iq = [int(q) for q in qs]
-        den = _lcm(*iq)
-        ints = tuple(int(v.p) * (den // q) for v, q in zip(params, iq))
-    got = (den, ints, tuple(k for k, v in enumerate(ints) if v == 0))
+        d0, d1, d2, d3, d4 = int(d0), int(d1), int(d2), int(d3), int(d4)
+        den = _lcm(d0, d1, d2, d3, d4)
+        ints = (int(v0.p) * (den // d0), int(v1.p) * (den // d1), int(v2.p) * (den // d2), int(v3.p) * (den // d3),
+                int(v4.p) * (den // d4))
+    got = (den, ints, _ZERO_POSITIONS[bytes(map(bool, ints))])
     _LAST_POINT[0] = (params, got)
     return got
+
+
+#: bytes(is each parameter nonzero) -> the positions of the zero ones
+_ZERO_POSITIONS = {bytes(bits): tuple(k for k, v in enumerate(bits) if not v)
+                   for bits in ((m >> 4 & 1, m >> 3 & 1, m >> 2 & 1, m >> 1 & 1, m & 1) for m in range(32))}
 
 
 #: up to this many terms a polynomial is specialised by its compiled fmpq coefficient function
@@ -120,7 +130,7 @@ def _specialiser(name: str):
     compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
 
     def at(params):
-        den, ints, zero = _integers(params)
+        den, ints, zero = parameter_integers(params)
         got = compiled_for.get(zero)
         if got is None:
             got = compiled_for[zero] = integer_rows(name, zero)
