@@ -360,6 +360,11 @@ def _merge(points: list[Point]) -> list[Point]:
     return out
 
 
+#: c -> the Curve x - c (whether a vertical line has a physical point depends on c only: x = c > 0, then
+#: y > 0 large makes v > 0); immutable, shared
+_VERTICAL: dict = {}
+
+
 def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult | None:
     """The result where an applying set [f(x), FREE] with f linear makes the line x = c a curve of
     solutions and there is no isolated solution; None otherwise (the general route decides).
@@ -395,10 +400,16 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
             return None
     elif b1 * g2 - b2 * g1 != c * det:
         return None
-    line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
+    key = (int(c.p), int(c.q))              # (hashing an fmpq is dear)
+    curve = _VERTICAL.get(key)
+    if curve is None:
+        if len(_VERTICAL) >= 256:
+            _VERTICAL.clear()
+        line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
+        curve = _VERTICAL[key] = Curve(line, line_is_physical(key[1], 0, -key[0], params[2]))
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
-    result.curves = [Curve(line, line_is_physical(int(c.q), 0, -int(c.p), params[2]))]
+    result.curves = [curve]
     result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + result.curves[0])
     return result
 

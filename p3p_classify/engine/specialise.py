@@ -18,6 +18,7 @@ through their compiled fmpq coefficient function.
 from __future__ import annotations
 
 from math import lcm as _lcm
+from operator import itemgetter
 
 from flint import fmpq_poly
 
@@ -274,10 +275,11 @@ def conic_at(name: str, params) -> tuple:
 
         def index(i, j):
             return start[j] + i if j < len(widths) and i < widths[j] else None
-        got = _CONICS[name] = (f, tuple(index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))))
-    f, where = got
-    vals = f(*params)
-    return tuple(vals[k] if k is not None else 0 for k in where)
+        where = [index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))]
+        pad = sum(widths)       # a missing coefficient reads the 0 appended after the values
+        got = _CONICS[name] = (f, itemgetter(*(pad if k is None else k for k in where)))
+    f, pick = got
+    return pick(f(*params) + (0,))
 
 
 _RESULTANT: dict = {}
