@@ -106,10 +106,10 @@ def _rational(pt):
     return None if x is None or pt.y_of_x is None else (x, pt.y_of_x(x))
 
 
-def _jacobian_at(params, x, y):
-    """det J of ES (two conics) at the rational point (x, y), exactly."""
-    A1, B1, C1, D1, E1, _ = conic_at("p1", params)
-    A2, B2, C2, D2, E2, _ = conic_at("p2", params)
+def _jacobian_at(conics, x, y):
+    """det J of ES (two conics, ``conics`` = their :func:`conic_at` coefficients) at the rational point (x, y),
+    exactly."""
+    (A1, B1, C1, D1, E1, _), (A2, B2, C2, D2, E2, _) = conics
     return ((2 * A1 * x + B1 * y + D1) * (B2 * x + 2 * C2 * y + E2)
             - (B1 * x + 2 * C1 * y + E1) * (2 * A2 * x + B2 * y + D2))
 
@@ -132,9 +132,10 @@ def intersection_multiplicities(params, points, resultant_factors=None) -> None:
     rational = [_rational(pt) for pt in points]
     if None not in rational:
         singular = []
+        conics = conic_at("p1", params), conic_at("p2", params)
         for pt, (x, y) in zip(points, rational):
             pt.multiplicity = 1
-            if _jacobian_at(params, x, y) == 0:
+            if _jacobian_at(conics, x, y) == 0:
                 singular.append(pt)
         if not singular:
             return

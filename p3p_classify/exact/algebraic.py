@@ -40,7 +40,7 @@ def primitive(poly) -> fmpz_poly:
         poly = poly.numer()
     c = poly.content()
     if c != 1 and c != 0:
-        poly = fmpz_poly([k // c for k in poly.coeffs()])
+        poly = poly // c            # exact: c divides every coefficient
     if poly.degree() >= 0 and poly.leading_coefficient() < 0:
         poly = -poly
     return poly
