@@ -22,7 +22,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from flint import fmpq
+from flint import fmpq, fmpq_poly
 
 from p3p_classify.engine.specialise import parameter_integers
 from p3p_classify.errors import InternalError
@@ -73,6 +73,20 @@ class ConditionValues(Mapping):
         """:meth:`integer` of each of ``names`` (a tuple of two or more), at once."""
         got = self._ev.getters.get(names)
         return (got or self._ev.getter(names))(self.ints)
+
+    def polynomial(self, names: tuple) -> fmpq_poly:
+        """The polynomial whose coefficients (constant first) are the values of ``names`` (None: 0), exactly:
+        one common denominator den^D, no fmpq per coefficient."""
+        plan = self._ev.getters.get(("poly",) + names)
+        if plan is None:
+            ev = self._ev
+            D = max((ev.degrees[ev.index[n]] for n in names if n is not None), default=0)
+            plan = ev.getters[("poly",) + names] = (D, tuple((ev.index[n], D - ev.degrees[ev.index[n]])
+                                                            if n is not None else None for n in names))
+        D, where = plan
+        den, ints = self.den, self.ints
+        return fmpq_poly([0 if w is None else ints[w[0]] * den ** w[1] if w[1] else ints[w[0]] for w in where],
+                         den ** D)
 
     def degree(self, name: str) -> int:
         """The power ``deg`` of ``den`` in :meth:`integer` for this name."""

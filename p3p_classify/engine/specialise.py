@@ -175,7 +175,7 @@ def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
     named = named_coefficients(name) if values is not None else None
     if named is not None:
         zero = fmpq_poly([0])
-        rows = [fmpq_poly([values[n] if n is not None else 0 for n in row]) if row else zero for _, row in named]
+        rows = [values.polynomial(tuple(row)) if row else zero for _, row in named]
     else:
         at = _SPECIALISERS.get(name)
         if at is None:
