@@ -51,3 +51,22 @@ def test_solution_through_a_known_rational_point_at_4096_bits():
     res = solve_point(params)
     assert res.route == FAST_ROUTE
     assert any(pt.x.rational == x and pt.y_rational() == y for pt in res.real_solutions)
+
+
+def test_evaluator_specialised_per_zero_pattern_matches_the_general_code():
+    # every pattern of zero parameters, at small and at huge heights (flint integers): the folded code gives
+    # the general evaluator's integers, and classify_point the conditions' exact values
+    from p3p_classify.engine.classify import _evaluator_for, condition_evaluator
+    from p3p_classify.engine.specialise import parameter_integers
+    ev = condition_evaluator()
+    rng = random.Random(7)
+    for mask in range(32):
+        for bits in (4, 120):
+            params = tuple(fmpq(0) if mask >> k & 1 else fmpq(rng.randint(-2 ** bits, 2 ** bits) or 1,
+                                                               rng.randint(1, 2 ** bits)) for k in range(5))
+            den, ints, zero = parameter_integers(params)
+            assert zero == tuple(k for k in range(5) if mask >> k & 1)
+            assert (den, _evaluator_for(zero)(*ints, den)) == ev.evaluate(params), (mask, bits)
+            values = classify_point(params).values
+            for name in CONDITIONS:
+                assert values[name] == condition_value(name, params), (mask, name)

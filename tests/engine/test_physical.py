@@ -189,3 +189,19 @@ def test_curve_of_solutions_is_reported():
     res = solve(-1, 1, 1, 1, 1, verify=True)
     assert res.infinite and res.curves == ["x - y - 1"]
     assert res.curves[0].equation == "x - y - 1" and res.curves[0].physical      # (x, x - 1) for x > 1
+
+
+def test_line_is_physical_on_vertical_lines_and_scaled_lines():
+    from p3p_classify.engine.physical import line_is_physical
+    for r in ("-3", "0", "1/2", "7"):
+        assert line_is_physical(1, 0, -1, fmpq(r)) is True       # x = 1: y large gives v > 0
+        assert line_is_physical(2, 0, 3, fmpq(r)) is False       # x = -3/2
+        assert line_is_physical(1, 0, 0, fmpq(r)) is False       # x = 0
+    rng = random.Random(3)
+    for _ in range(200):
+        al, be, ga = (rng.randint(-5, 5) for _ in range(3))
+        if al == be == 0:
+            continue
+        r, k = fmpq(rng.randint(-9, 9), rng.randint(1, 4)), rng.choice((-3, -1, 2, 5))
+        assert line_is_physical(al, be, ga, r) == line_is_physical(k * al, k * be, k * ga, r) \
+            == _search_physical_point(fmpq(al), fmpq(be), fmpq(ga), r), (al, be, ga, r)

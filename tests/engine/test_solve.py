@@ -144,3 +144,34 @@ def test_distances_follow_the_precision_policy():
     assert Z.startswith("0.210818510677891955") and len(Z.replace("0.", "", 1)) == 400
     with precision_cap(128), pytest.raises(PrecisionError, match="digits of the distances"):
         res.distances(res.solutions[0], 30)
+
+
+def test_vertical_curve_route_matches_gcd_and_the_independent_route():
+    # TS17 / TS18 strata: the closed-form route must give flint's gcd of p1, p2 (monic, factorised), its
+    # physical verdict and no isolated solution, as the oracle does
+    import random as _random
+
+    from p3p_classify.engine.classify import classify_point as _classify
+    from p3p_classify.engine.physical import curve_is_physical as _curve_is_physical
+    from p3p_classify.engine.solve import _vertical_curve
+    from p3p_classify.engine.specialise import es_mpolys as _es_mpolys
+    from p3p_classify.research.strata import SAMPLERS as _SAMPLERS
+    from p3p_classify.verify.oracle import _isolated_next_to_curve
+
+    rng = _random.Random(11)
+    for name in ("b=0,a=1,q=2,p=r", "b=0,a=1,q=-2,p=-r"):
+        for _ in range(15):
+            params = _SAMPLERS[name](rng)
+            cls = _classify(params)
+            got = _vertical_curve(params, cls, cls.values)
+            assert got is not None, params
+            P1, P2 = _es_mpolys(params)
+            factors = [f for f, _ in P1.gcd(P2).factor()[1]]
+            assert [str(c) for c in got.curves] == [str(f) for f in factors]
+            assert [c.physical for c in got.curves] == [_curve_is_physical(f, params[2]) for f in factors]
+            assert got.points == [] and got.solutions == [] and got.infinite
+            assert _isolated_next_to_curve(P1, P2) == []
+    # no curve set applies: the route declines
+    params = _SAMPLERS["generic"](rng)
+    cls = _classify(params)
+    assert _vertical_curve(params, cls, cls.values) is None
