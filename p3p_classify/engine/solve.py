@@ -360,6 +360,9 @@ def _merge(points: list[Point]) -> list[Point]:
     return out
 
 
+#: the sets [f(x), FREE] (each root of f a vertical line of solutions)
+_LINE_SETS = frozenset(n for n, ts in TABLE_BY_NAME.items() if ts.chain[1] == FREE and ts.chain[0] != FREE)
+
 #: c -> the Curve x - c (whether a vertical line has a physical point depends on c only: x = c > 0, then
 #: y > 0 large makes v > 0); immutable, shared
 _VERTICAL: dict = {}
@@ -376,13 +379,10 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
     would make p1, p2 proportional: left to the general route, as is an isolated point, whose sets
     the walk names.)  The gcd of p1, p2 is then x - c (monic, as flint's gcd and factorisation give it).
     """
-    for ts in cls.triangular_sets:
-        fx, gy = ts.chain
-        if gy == FREE and fx != FREE:
-            break
-    else:
+    name = next((n for n in cls.sets if n in _LINE_SETS), None)
+    if name is None:
         return None
-    f = univariate_at(fx, params, values)
+    f = univariate_at(TABLE_BY_NAME[name].chain[0], params, values)
     if f.degree() != 1:
         return None
     c = -f[0] / f[1]

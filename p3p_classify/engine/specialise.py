@@ -89,13 +89,13 @@ def parameter_integers(params):
     if last[0] is params:
         return last[1]
     v0, v1, v2, v3, v4 = params
-    d0, d1, d2, d3, d4 = v0.q, v1.q, v2.q, v3.q, v4.q
+    d0, d1, d2, d3, d4 = int(v0.q), int(v1.q), int(v2.q), int(v3.q), int(v4.q)     # (Python ints: cheaper)
     if d0.bit_length() + d1.bit_length() + d2.bit_length() + d3.bit_length() + d4.bit_length() \
             >= FLINT_FROM_BITS:
+        d0, d1, d2, d3, d4 = v0.q, v1.q, v2.q, v3.q, v4.q
         den = d0.lcm(d1).lcm(d2).lcm(d3).lcm(d4)
         ints = (v0.p * (den // d0), v1.p * (den // d1), v2.p * (den // d2), v3.p * (den // d3), v4.p * (den // d4))
     else:
-        d0, d1, d2, d3, d4 = int(d0), int(d1), int(d2), int(d3), int(d4)
         den = _lcm(d0, d1, d2, d3, d4)
         ints = (int(v0.p) * (den // d0), int(v1.p) * (den // d1), int(v2.p) * (den // d2), int(v3.p) * (den // d3),
                 int(v4.p) * (den // d4))
