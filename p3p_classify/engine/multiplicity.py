@@ -83,14 +83,20 @@ def _from_resultant(params, points, which, factors=None) -> list:
             F1, F2 = F2, F1
         _, sqf = resultant_y(F1, F2).factor_squarefree()
     phis = [pt.phi for pt in points]
+    seen: list = []             # (phi, m, k) per distinct phi (solutions above conjugate x share them)
     left = []
     for pt in which:
         phi = pt.phi
-        m = next((k for f, k in sqf if f % phi == 0), None)
+        for known, m, k in seen:
+            if known == phi:
+                break
+        else:
+            m = next((k for f, k in sqf if f % phi == 0), None)
+            k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
+            seen.append((phi, m, k))
         if m is None:           # no solution (a wrong table row); left to the general route, as before
             left.append(pt)
             continue
-        k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
         if k == 1:
             pt.multiplicity = m
         elif k == m:
