@@ -45,6 +45,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, ROOT)
 
+# imported once here, not inside the timed functions (an import statement costs about 0.5 us a call)
+from p3p_classify.engine.solve import solve_point  # noqa: E402
+from p3p_classify.io.report import result_to_dict  # noqa: E402
+from p3p_classify.table.polynomials import es_polynomials  # noqa: E402
+from p3p_classify.verify.oracle import _isolated_next_to_curve, oracle_solutions  # noqa: E402
+
 MEASURE = r"""
 import json, os, resource, sys, time
 from p3p_classify.cli import app
@@ -165,8 +171,6 @@ def _best_pair(f, g, args, repeat: int = 5) -> tuple[float, float]:
 
 
 def _independent(params):
-    from p3p_classify.table.polynomials import es_polynomials
-    from p3p_classify.verify.oracle import _isolated_next_to_curve, oracle_solutions
     P1, P2 = es_polynomials(params)
     sols = oracle_solutions(P1, P2)
     return sols if sols is not None else _isolated_next_to_curve(P1, P2)
@@ -174,8 +178,6 @@ def _independent(params):
 
 def _engine(params, digits: int = 30):
     """What a batch line costs the engine: classify, solve, certify, curves, and the decimals."""
-    from p3p_classify.engine.solve import solve_point
-    from p3p_classify.io.report import result_to_dict
     return result_to_dict(solve_point(params), digits)
 
 
