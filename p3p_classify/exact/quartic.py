@@ -28,7 +28,7 @@ from p3p_classify.exact.isolation import BallPolynomial, newton_certify, refine_
 from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
 
 __all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_simple_real_root",
-           "certified_real_roots", "real_roots_of", "CertifiedRoot", "BallPolynomial"]
+           "certified_real_roots", "has_rational_root_mod_small_primes", "real_roots_of", "CertifiedRoot", "BallPolynomial"]
 
 
 def quartic_discriminant(a: int, b: int, c: int, d: int, e: int) -> int:
@@ -245,6 +245,43 @@ def _integer_in(t: arb):
     return t.unique_fmpz()
 
 
+#: primes for :func:`has_rational_root_mod_small_primes` (2, 3, 5 hardly ever show that a quartic of the
+#: table has no root modulo them; measured on generic instances)
+_WITNESS_PRIMES = (7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47)
+_POWERS_MOD = {p: tuple((t, t * t % p, t * t * t % p, t ** 4 % p) for t in range(1, p)) for p in _WITNESS_PRIMES}
+_LAST_MODULAR: list = [(None, True)]      # [(coeffs, answer)]: the last polynomial's (its real roots share it)
+
+
+def has_rational_root_mod_small_primes(coeffs: tuple) -> bool:
+    """False when the integer quartic ``coeffs`` (highest degree first) provably has no rational root, else
+    True (it may have one: undecided).
+
+    A rational root u/v in lowest terms has v | lead (Gauss), so for a prime p not dividing the lead,
+    v is invertible mod p and u/v mod p is a root of ``coeffs`` mod p.  A prime p with p not dividing the
+    lead and no root mod p therefore proves that there is no rational root (exact integer arithmetic
+    only).  Tried on :data:`_WITNESS_PRIMES`; the answer for the last polynomial is remembered (the
+    real roots of one quartic share the tuple).
+
+    >>> has_rational_root_mod_small_primes((1, 0, -2, 0, -1)), has_rational_root_mod_small_primes((2, -1, 0, 0, -1))
+    (False, True)
+    """
+    last = _LAST_MODULAR[0]
+    if last[0] is coeffs:
+        return last[1]
+    answer = True
+    for p in _WITNESS_PRIMES:
+        a, b, c, d, e = [k % p for k in coeffs]
+        if not a:
+            continue
+        if not e:
+            continue                # t = 0 is a root mod p
+        if 0 not in [(a * t4 + b * t3 + c * t2 + d * t + e) % p for t, t2, t3, t4 in _POWERS_MOD[p]]:
+            answer = False
+            break
+    _LAST_MODULAR[0] = (coeffs, answer)
+    return answer
+
+
 @lru_cache(maxsize=1024)
 def _factors_of(coeffs: tuple) -> tuple:
     """Irreducible factors over Q of the integer polynomial ``coeffs`` (highest degree first)."""
@@ -329,6 +366,8 @@ class CertifiedRoot(AlgebraicNumber):
 
     def _find_rational(self):
         coeffs, lead = self._coeffs, self._coeffs[0]
+        if not has_rational_root_mod_small_primes(coeffs):
+            return None                # no rational root at all (proved modulo a prime)
         la = self._lead if self._lead is not None else arb(lead)         # exact
         old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
         ctx.prec = self._prec + 16

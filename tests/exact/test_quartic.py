@@ -152,3 +152,21 @@ def test_rationality_is_decided_at_any_height(bits):
     assert all(pt.x.rational is None for pt in res.solutions if pt.x.rational != x)
     out = result_to_dict(res, 30, exact=True)
     assert len(out["solutions"]) == len(res.solutions)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_the_modular_witness_never_denies_a_rational_root(seed):
+    """has_rational_root_mod_small_primes says False only where the factorisation over Q has no linear
+    factor, and it does say False on many quartics without one (a test that can fail both ways)."""
+    from p3p_classify.exact.quartic import has_rational_root_mod_small_primes
+    denied = 0
+    for f in _random_quartics(150, seed) + _mixed_quartics(60, seed):
+        coeffs = tuple(int(c) for c in reversed(f.coeffs()))
+        linear = any(g.degree() == 1 for g, _ in f.factor()[1])
+        answer = has_rational_root_mod_small_primes(coeffs)
+        if linear:
+            assert answer, f
+        denied += not answer
+        # the same polynomial as a new tuple: the one-entry cache must not answer for another polynomial
+        assert has_rational_root_mod_small_primes(tuple(list(coeffs))) is answer
+    assert denied >= 40
