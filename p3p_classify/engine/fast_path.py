@@ -12,11 +12,12 @@ What it reads from the table's row, once per row object (:func:`main_branch`):
   the multiplicity argument below needs it;
 * g must be linear in y.  When its y-coefficient g1 is a named condition free of x (TS1: Y1 =
   b0 y + S Q with b0 = b K^2; b0 != 0 is then checked exactly per instance), the fast path takes
-  for y the table polynomial h = h1 y + h0 with the fewest terms such that h1 g - g1 h is a
-  multiple of f (checked exactly by division): at a root x0 of f with g1 != 0 and h1(x0) != 0,
-  g(x0, y) = 0 exactly when h(x0, y) = 0.  On the present table h is L = b p1 + (1 - a) p2 (5 small
-  coefficients instead of Y1's 279 terms).  Otherwise h = g.  h1(x0) != 0 is certified by a ball
-  at each root.
+  for y the table polynomial h = h1 y + h0 that
+  :func:`~p3p_classify.engine.specialise.equivalent_y_equation` finds (the fewest terms such that
+  h1 g - g1 h is a multiple of f, checked exactly by division): at a root x0 of f with g1 != 0 and
+  h1(x0) != 0, g(x0, y) = 0 exactly when h(x0, y) = 0.  On the present table h is
+  L = b p1 + (1 - a) p2 (5 small coefficients instead of Y1's 279 terms).  Otherwise h = g.
+  h1(x0) != 0 is certified by a ball at each root.
 
 Why the answer is complete and exact: if f has degree 4 and is squarefree (nonzero
 discriminant, decided exactly by :func:`~p3p_classify.exact.quartic.certified_real_roots`), ES
@@ -35,9 +36,10 @@ from flint import acb, arb, arb_poly, ctx, fmpz_poly
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
 from p3p_classify.engine.physical import ball_physical
 from p3p_classify.engine.points import CertifiedPoint
+from p3p_classify.engine.specialise import equivalent_y_equation
 from p3p_classify.exact.isolation import BallPolynomial
 from p3p_classify.exact.quartic import CertifiedRoot, real_roots_of
-from p3p_classify.table.decomposition import CONDITIONS, FREE, POLYNOMIALS, TriangularSet
+from p3p_classify.table.decomposition import CONDITIONS, FREE, TriangularSet
 from p3p_classify.table.polynomials import coefficient_function
 from p3p_classify.table.text import FLINT_RING, flint_namespace
 
@@ -106,15 +108,11 @@ def _read(row: TriangularSet) -> MainBranch | None:
         return None
     g1 = _part(g, _Y, 1)
     y_init = _condition_named(g1, ns) if _degree(g1, _X) == 0 else None
-    # g1 != 0 at the roots: a named condition is checked exactly per instance; otherwise y comes from g
+    # g1 != 0 at the roots: a named condition is checked exactly per instance, and y may then come from a
+    # cheaper equivalent y-equation of the table (the engine's one search for it); otherwise y comes from g
     # itself, whose h1 = g1 is certified nonzero at each root by its ball
-    best = None if y_init is not None else g_name
-    for name in (POLYNOMIALS if y_init is not None else ()):
-        h = ns[name]
-        if _degree(h, _Y) != 1 or (best is not None and len(h.to_dict()) >= len(ns[best].to_dict())):
-            continue
-        if divmod(_part(h, _Y, 1) * g - g1 * h, f)[1] == 0:
-            best = name
+    equivalent = equivalent_y_equation(f_name, g_name) if y_init is not None else None
+    best = g_name if equivalent is None else equivalent[1]
     ev = condition_evaluator()
     deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
