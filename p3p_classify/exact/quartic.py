@@ -366,8 +366,6 @@ class CertifiedRoot(AlgebraicNumber):
 
     def _find_rational(self):
         coeffs, lead = self._coeffs, self._coeffs[0]
-        if not has_rational_root_mod_small_primes(coeffs):
-            return None                # no rational root at all (proved modulo a prime)
         la = self._lead if self._lead is not None else arb(lead)         # exact
         old = ctx.prec                 # (a plain save and restore: a context manager costs more than the test)
         ctx.prec = self._prec + 16
@@ -377,7 +375,10 @@ class CertifiedRoot(AlgebraicNumber):
                 return None if n is False else self._root_at(n, la)
         finally:
             ctx.prec = old
-        # the ball is too wide: one refinement to the bits it needs
+        # the ball is too wide: a prime may prove that there is no rational root at all; else one
+        # refinement to the bits it needs
+        if not has_rational_root_mod_small_primes(coeffs):
+            return None
         m, e = self._ball.real.mid().man_exp()
         need = max(abs(lead).bit_length() + max(0, int(m.bit_length()) + int(e)) + 32, self._prec)
         try:
