@@ -88,13 +88,16 @@ def is_physical(pt, r) -> bool:
 
 
 def ball_physical(x: arb, y: arb, r: arb) -> bool | None:
-    """The physical test on real balls x, y and a ball r (at the caller's precision): None where undecided."""
-    px = True if x > 0 else False if x <= 0 else None
-    py = True if y > 0 else False if y <= 0 else None
-    if px and py:       # v only matters now
+    """The physical test on real balls x, y and a ball r (at the caller's precision): None where undecided.
+
+    (:func:`physical_verdict` on the balls' signs; where x > 0 and y > 0 are certified its verdict is
+    v's sign, read off directly -- the fast path's common case, without building the verdict's input.)
+    """
+    if x > 0 and y > 0:     # v only matters now
         v = v_value(x, y, r)
-        return physical_verdict((px, py, True if v > 0 else False if v <= 0 else None))
-    return physical_verdict((px, py))
+        return True if v > 0 else False if v <= 0 else None
+    return physical_verdict((True if x > 0 else False if x <= 0 else None,
+                             True if y > 0 else False if y <= 0 else None))
 
 
 # ---- curves of solutions --------------------------------------------------------------------------
