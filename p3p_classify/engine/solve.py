@@ -132,8 +132,9 @@ class SolveResult:
     @property
     def has_physical_solution(self) -> bool:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
-        sols = self._solutions if self._solutions is not None else self.solutions
-        return bool(sols) or any(c.physical for c in self.curves)
+        if self._solutions is None:
+            self.solutions              # (computed once and kept)
+        return bool(self._solutions) or (bool(self.curves) and any(c.physical for c in self.curves))
 
     def distances(self, pt: Point, digits: int = 30):
         """(X/c', Y/c', Z/c') as decimal strings with ``digits`` correct significant digits:
