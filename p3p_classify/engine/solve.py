@@ -133,7 +133,7 @@ class SolveResult:
     def has_physical_solution(self) -> bool:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
         if self._solutions is None:
-            self.solutions              # (computed once and kept)
+            _ = self.solutions          # (computed once and kept)
         return bool(self._solutions) or (bool(self.curves) and any(c.physical for c in self.curves))
 
     def distances(self, pt: Point, digits: int = 30):
