@@ -272,7 +272,7 @@ def newton_certify(F: BallPolynomial, seed, min_steps: int = 1, max_steps: int =
     one root, and that it is simple.  The enclosure N(I) (inside I) has about prec - 16 bits of
     relative accuracy.  Retried after further steps if the test fails.
     """
-    f, df = F.f, F.df
+    f, df, margin = F.f, F.df, F.margin
     m = arb(seed)
     d = None
     for k in range(max_steps):
@@ -283,15 +283,17 @@ def newton_certify(F: BallPolynomial, seed, min_steps: int = 1, max_steps: int =
         if not step.is_finite():
             return None
         if k >= min_steps:
-            delta = (abs(step).upper() * 4 + abs(m).upper() * F.margin).upper()
-            interval = arb(m, delta)
+            interval = arb(m, (abs(step).upper() * 4 + abs(m).upper() * margin).upper())
             deriv = df(interval)
-            if not deriv.contains(0):
+            if not deriv.contains(_ZERO):
                 newton = m - fm / deriv
                 if interval.contains_interior(newton):
                     return newton, interval
         m = (m - step).mid()
     return None
+
+
+_ZERO = arb(0)
 
 
 def refine_real_root(coeffs: tuple, enclosure: arb, isolating: arb, prec: int):
