@@ -75,3 +75,22 @@ def test_exact_route_on_request_and_same_record():
     for a, b in zip(fast.solutions, exact.solutions):       # the same exact numbers (intervals may differ)
         assert a.x.equals(b.x) and a.y.equals(b.y) and a.x.poly == b.x.poly and a.y.poly == b.y.poly
     assert fmpq(20, 19) in [pt.x.rational for pt in exact.solutions]
+
+
+def test_the_cheaper_y_equation_comes_from_the_engines_one_search(monkeypatch):
+    # the fast path asks specialise.equivalent_y_equation (no search of its own): told "no cheaper
+    # equation", it takes TS1's own Y1, with the same answers
+    from p3p_classify.engine import fast_path
+    from p3p_classify.io.report import result_to_dict
+    reference = result_to_dict(solve_point(GENERIC), 30)
+    asked = []
+
+    def none_cheaper(f_name, g_name):
+        asked.append((f_name, g_name))
+    monkeypatch.setattr(fast_path, "equivalent_y_equation", none_cheaper)
+    monkeypatch.setattr(fast_path, "_LAST", [None, None])
+    mb = main_branch()
+    assert asked == [("R", "Y1")]
+    assert mb.y_equation == "Y1" and mb.y_init == "b0"
+    res = solve_point(GENERIC)
+    assert res.route == "fast path" and result_to_dict(res, 30) == reference
