@@ -289,14 +289,22 @@ class CertifiedPoint(Point):
             if xr is not None:
                 self._ykind = ("rational", -horner(self._h0, xr) / horner(self._h1, xr))
             else:
-                yb = self._yball[1]
-                others = self.siblings
-                if others is not None and all(not yb.overlaps(o._yball[1]) for o in others if o is not self):
-                    self._ykind = ("irrational",)
-                else:
+                self._ykind = ("irrational",) if self._y_apart() else None
+                if self._ykind is None:
                     h = self.y_of_x
                     self._ykind = ("rational", h[0]) if h.degree() <= 0 else ("irrational",)
         return self._ykind[1] if self._ykind[0] == "rational" else None
+
+    def _y_apart(self) -> bool:
+        """Is the y-ball disjoint from the y-balls of all other real solutions (see :meth:`y_rational`)?"""
+        others = self.siblings
+        if others is None:
+            return False
+        yb = self._yball[1]
+        for o in others:
+            if o is not self and yb.overlaps(o._yball[1]):
+                return False
+        return True
 
     # -- values -------------------------------------------------------------------------
     @property
