@@ -226,7 +226,7 @@ def realizability(params, values=None, *, has_physical_solution: bool) -> dict:
     :data:`SCENE_CONDITIONS`.  ``values`` as in :func:`scene_conditions`.
     """
     holds = _holds(params, values)
-    failed = [k for k, ok in zip(SCENE_CONDITIONS, holds) if not ok]
+    failed = [] if all(holds) else [k for k, ok in zip(SCENE_CONDITIONS, holds) if not ok]
     return {"realizable": bool(has_physical_solution) and not failed,
             "angle_conditions": holds[0] and holds[1],
             "has_physical_solution": bool(has_physical_solution),
