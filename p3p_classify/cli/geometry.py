@@ -12,7 +12,8 @@ import random
 import sys
 
 from p3p_classify.cli.args import positive_int
-from p3p_classify.io.jsonl import exact_value, record
+from p3p_classify.io.jsonl import dumps, exact_value, record
+from p3p_classify.io.lane import _ENC, echo_text, exact_numbers, parse_raw, verified
 from p3p_classify.io.runner import add_scheduler_argument, add_stream_arguments, run, scheduler_map
 from p3p_classify.exact.rationals import InputError, to_rational
 from p3p_classify.geometry.generator import KINDS
@@ -83,8 +84,6 @@ def _binary(value):
 
 
 def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, binary: bool = False) -> dict:
-    from p3p_classify.geometry.scenes import scene
-    from p3p_classify.geometry.pose import solve_scene
     if obj.get("world") is None:
         raise InputError("missing key: world")
     given = {k: obj[k] for k in SCENE_KEYS if obj.get(k) is not None}     # null counts as absent
@@ -94,9 +93,15 @@ def _solve_scene(obj, digits: int, exact: bool = False, echo: bool = False, bina
             raise InputError(f"{k}: expected a list of rows, got {shown}")
     if binary:
         given = {k: _binary(v) for k, v in given.items()}
-    args = {k: _exact_rows(v, k) for k, v in given.items()}
-    rows = dict(args)
-    s = scene(args.pop("world"), args.pop("bearings", None), pixels=args.pop("pixels", None), K=args.pop("K", None))
+    return _scene_answer({k: _exact_rows(v, k) for k, v in given.items()}, digits, exact, echo)
+
+
+def _scene_answer(rows: dict, digits: int, exact: bool, echo: bool) -> dict:
+    """The output keys of a scene line from its exact rows (world, and bearings or pixels and K):
+    the general path and the fast lane (:func:`pose_fast`) both end here."""
+    from p3p_classify.geometry.scenes import scene
+    from p3p_classify.geometry.pose import solve_scene
+    s = scene(rows["world"], rows.get("bearings"), pixels=rows.get("pixels"), K=rows.get("K"))
     # echoed once scene() has validated the rows (a malformed row gets its specific error first)
     echoed = {k: [[str(c) for c in row] for row in v] for k, v in rows.items()} if echo else {}
     res = solve_scene(s, digits)
@@ -139,8 +144,61 @@ def pose_line(line: str, digits: int = 30, exact: bool = False, echo: bool = Fal
     return record(line, SCENE_KEYS, lambda obj: _solve_scene(obj, digits, exact, echo, binary), tuple(NO_POSES), NO_POSES)
 
 
+#: the scene keys of a line the fast lane takes (pixels and K: the general path)
+LANE_KEYS = ("world", "bearings")
+
+
+def _lane_rows(value, key: str, binary: bool):
+    """The exact rows of a lane line's world or bearings when it is a list of lists of numbers or
+    strings (else None): read by :func:`p3p_classify.io.lane.exact_numbers`, or with ``binary`` by
+    the general path's :func:`_binary` and :func:`_exact_rows`."""
+    if type(value) is not list:
+        return None
+    out = []
+    for row in value:
+        if type(row) is not list:
+            return None
+        cells = exact_numbers(row, key)
+        if cells is None:
+            return None
+        out.append(cells)
+    return _exact_rows(_binary(value), key) if binary else out
+
+
+def pose_fast(line: str, digits: int = 30, exact: bool = False, echo: bool = False, binary: bool = False):
+    """:func:`pose_line`'s answer for one ``pose-batch`` line, by the fast lane (:mod:`p3p_classify.io.lane`)
+    when the line has the common shape (world and bearings, every other key echoed as its own text) and
+    solves without error -- then as its JSON text already (a ``str``, which the runner writes as it is);
+    any other line, any exception on the way, or a lane that gave other bytes than the general path on
+    its first line, takes :func:`pose_line`, the reference."""
+    parsed = parse_raw(line, SCENE_KEYS, LANE_KEYS)
+    if parsed is None:
+        return pose_line(line, digits, exact, echo, binary)
+    obj, texts = parsed
+    try:
+        if len(texts) + len(LANE_KEYS) != len(obj):       # pixels or K (perhaps null): the general path
+            return pose_line(line, digits, exact, echo, binary)
+        rows = {}
+        for k in LANE_KEYS:
+            rows[k] = _lane_rows(obj[k], k, binary)
+            if rows[k] is None:
+                return pose_line(line, digits, exact, echo, binary)
+        out = _scene_answer(rows, digits, exact, echo)
+        for k in texts:
+            if k in out or k in NO_POSES or k == "error":
+                return pose_line(line, digits, exact, echo, binary)
+        out["error"] = None
+        text = echo_text(obj, SCENE_KEYS, texts) + _ENC(out)[1:]
+    except Exception:                  # pose_line gives the line its error
+        return pose_line(line, digits, exact, echo, binary)
+    if verified(("pose-batch", digits, exact, echo, binary), text,
+                lambda: dumps(pose_line(line, digits, exact, echo, binary))):
+        return text
+    return pose_line(line, digits, exact, echo, binary)
+
+
 def cmd_pose_batch(ns) -> int:
-    return run(ns, pose_line, (ns.digits, ns.exact, ns.echo_input, ns.numbers == "binary"), "pose-batch")
+    return run(ns, pose_fast, (ns.digits, ns.exact, ns.echo_input, ns.numbers == "binary"), "pose-batch")
 
 
 def cmd_generate(ns) -> int:
