@@ -13,7 +13,7 @@ Printed (nothing is asserted; speed is never a test):
   size and ``--workers``: CPU time per line (this process and its workers; the cost of starting
   and warming, measured on a 64-line run, is subtracted), lines per CPU-second, lines per second
   of wall clock, and the peak RSS of the main process -- the streaming runner keeps it flat, so the
-  largest and the smallest input should differ by a few MB.  ``batch`` runs twice per size, with
+  largest and the smallest input should differ by a few MB.  Each command runs twice per size, with
   its fast lane (:mod:`p3p_classify.io.lane`) and without (every line by the general path), with
   the ratio of their lines per CPU-second and whether their outputs are the same bytes;
 * ``--scheduler local:K`` (dask LocalCluster) beside the local run: wall time and whether the bytes
@@ -53,10 +53,11 @@ from p3p_classify.verify.oracle import _isolated_next_to_curve, oracle_solutions
 
 MEASURE = r"""
 import json, os, resource, sys, time
-from p3p_classify.cli import app
+from p3p_classify.cli import app, geometry
 from p3p_classify.cli.app import main
-if os.environ.get("BENCH_GENERAL_PATH"):        # batch without its fast lane: every line by solve_line
+if os.environ.get("BENCH_GENERAL_PATH"):        # without the fast lanes: every line by solve_line / pose_line
     app.batch_line = app.solve_line
+    geometry.pose_fast = geometry.pose_line
 t = time.perf_counter()
 code = main(sys.argv[1:])
 wall = time.perf_counter() - t
@@ -68,7 +69,7 @@ print(json.dumps({"code": code, "wall": wall, "rss_kb": me.ru_maxrss,
 
 def _cli(args, stdout=subprocess.DEVNULL, general: bool = False) -> dict:
     """Run the command line in a fresh process; its exit code, wall and CPU seconds, peak RSS (KB).
-    ``general``: ``batch`` without its fast lane (the general path for every line)."""
+    ``general``: ``batch`` and ``pose-batch`` without their fast lanes (the general path for every line)."""
     env = {**os.environ, "PYTHONPATH": ROOT + os.pathsep + os.environ.get("PYTHONPATH", "")}
     env.pop("BENCH_GENERAL_PATH", None)
     if general:
@@ -102,9 +103,9 @@ def batch_lines(scenes: list[str]) -> list[str]:
 
 
 def runner_table(command: str, unique: list[str], sizes, workers, tmp: str) -> None:
-    """CPU per line of ``command`` (start-up subtracted); for ``batch`` also the general path (no fast
-    lane) in the same run, interleaved, with the lane's speed-up and whether the bytes are the same."""
-    lanes = ("lane", "general") if command == "batch" else ("",)
+    """CPU per line of ``command`` (start-up subtracted), and of the general path (no fast lane) in the
+    same run, interleaved, with the lane's speed-up and whether the bytes are the same."""
+    lanes = ("lane", "general")
     print(f"\n{command}: CPU per line with the start-up subtracted; RSS of the main process")
     print(f"{'lines':>9} {'workers':>7} {'path':>8} {'CPU us/line':>11} {'lines/CPU-s':>11} {'lines/s':>9} "
           f"{'peak RSS':>9}")
