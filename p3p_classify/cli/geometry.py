@@ -140,6 +140,8 @@ def pose_line(line: str, digits: int = 30, exact: bool = False, echo: bool = Fal
 
     ``exact``: exact poses as "n/d"; ``echo``: the scene's world/bearings (pixels/K) echoed as "n/d";
     ``binary``: JSON numbers read as the float64 they denote (a float64 dataset fed back as is).
+    This is the general path (:func:`p3p_classify.io.jsonl.record`); ``pose-batch`` runs
+    :func:`pose_fast`, which gives the same bytes faster on the common line shape.
     """
     return record(line, SCENE_KEYS, lambda obj: _solve_scene(obj, digits, exact, echo, binary), tuple(NO_POSES), NO_POSES)
 
