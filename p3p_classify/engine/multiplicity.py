@@ -87,7 +87,7 @@ def _from_resultant(params, points, which, factors=None) -> list:
     left = []
     for pt in which:
         phi = pt.phi
-        for known, m, k in seen:
+        for known, m, k in seen:    # noqa: B007  (m and k are read after the break)
             if known == phi:
                 break
         else:
