@@ -178,6 +178,7 @@ def camera_slice(points, plane) -> Slice:
     :func:`~p3p_classify.exact.rationals.to_rational` reads them.
     """
     from p3p_classify.research.camera_maps import rational_plane, world_triangle
+    from p3p_classify.table.formulas import camera_coplanarity, camera_es
     points = world_triangle(points)
     plane = rational_plane(plane, points)
     A, B, C = points
@@ -193,10 +194,8 @@ def camera_slice(points, plane) -> Slice:
     gAB, gBC, gAC = dot(vA, vB), dot(vB, vC), dot(vA, vC)
     c2 = la.norm2(la.sub(B, A))
     a, b = la.norm2(la.sub(C, B)) / c2, la.norm2(la.sub(C, A)) / c2
-    P1 = (1 - a) * dB * y ** 2 - a * dA * x ** 2 - 2 * gBC * y + 2 * a * gAB * x * y + dC
-    P2 = (1 - b) * dA * x ** 2 - b * dB * y ** 2 - 2 * gAC * x + 2 * b * gAB * x * y + dC
-    V = dA * x ** 2 + dB * y ** 2 - 2 * gAB * x * y
-    G = 4 * gBC ** 2 * dA + 4 * gAC ** 2 * dB + 4 * gAB ** 2 * dC - 8 * gAB * gBC * gAC - 4 * dA * dB * dC
+    P1, P2, V = camera_es(a, b, dA, dB, dC, gAB, gBC, gAC, x, y)      # x, y: the rescaled xi, eta
+    G = camera_coplanarity(dA, dB, dC, gAB, gBC, gAC)
     extra = [(_to_xy(G), "the rays become coplanar (camera in the plane of A, B, C)")] if G != 0 else []
     sl = Slice("camera", "u", "v", P1, P2, V, extra)
     sl.points, sl.plane = points, plane
