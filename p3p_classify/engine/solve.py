@@ -134,7 +134,12 @@ class SolveResult:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
         if self._solutions is None:
             _ = self.solutions          # (computed once and kept)
-        return bool(self._solutions) or (bool(self.curves) and any(c.physical for c in self.curves))
+        if self._solutions:
+            return True
+        for c in self.curves:
+            if c.physical:
+                return True
+        return False
 
     def distances(self, pt: Point, digits: int = 30):
         """(X/c', Y/c', Z/c') as decimal strings with ``digits`` correct significant digits:
@@ -367,6 +372,23 @@ _LINE_SETS = frozenset(n for n, ts in TABLE_BY_NAME.items() if ts.chain[1] == FR
 #: c -> the Curve x - c (whether a vertical line has a physical point depends on c only: x = c > 0, then
 #: y > 0 large makes v > 0); immutable, shared
 _VERTICAL: dict = {}
+_LAST_VERTICAL: list = [(None, None)]    # [(c, its Curve)]: the last line's, reused (one reference, read and
+                                         # replaced at once; an fmpq compares cheaper than it hashes)
+
+
+def _fixed_root(name: str):
+    """-c for a line set whose f = f1 x + f0 is free of the parameters (c = -f0 / f1 then fixed: read once,
+    exactly); None otherwise (f is specialised at each point)."""
+    from p3p_classify.table.text import flint_namespace
+    P = flint_namespace()[name]
+    if any(P.degrees()[:len(PARAMETERS)]) or P.degrees()[len(PARAMETERS)] != 1:
+        return None
+    f = univariate_at(name, tuple(fmpq(0) for _ in PARAMETERS))
+    return f[0] / f[1]
+
+
+#: line set -> (its f's name, -c when f is free of the parameters, else None)
+_LINE_ROOTS = {n: (TABLE_BY_NAME[n].chain[0], _fixed_root(TABLE_BY_NAME[n].chain[0])) for n in sorted(_LINE_SETS)}
 
 
 def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult | None:
@@ -379,39 +401,52 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
     the line: none when the lines H1, H2 are parallel and distinct, or cross on x = c.  (Equal lines
     would make p1, p2 proportional: left to the general route, as is an isolated point, whose sets
     the walk names.)  The gcd of p1, p2 is then x - c (monic, as flint's gcd and factorisation give it).
+    (Written with m = -c: fewer fmpq operations.)
     """
-    name = next((n for n in cls.sets if n in _LINE_SETS), None)
-    if name is None:
+    for name in cls.sets:
+        if name in _LINE_SETS:
+            break
+    else:
         return None
-    f = univariate_at(TABLE_BY_NAME[name].chain[0], params, values)
-    if f.degree() != 1:
-        return None
-    c = -f[0] / f[1]
+    fname, m = _LINE_ROOTS[name]
+    if m is None:
+        f = univariate_at(fname, params, values)
+        if f.degree() != 1:
+            return None
+        m = f[0] / f[1]
     lines = []
     for name in ("p1", "p2"):
         A, B, C, D, E, F = conic_at(name, params)
-        gamma = D + c * A
-        if C != 0 or E != -c * B or F != -c * gamma:
+        if C:
+            return None
+        gamma = D - m * A
+        if E != m * B or F != m * gamma:
             return None
         lines.append((A, B, gamma))
     (a1, b1, g1), (a2, b2, g2) = lines
     det = a1 * b2 - a2 * b1
-    if det == 0:
+    if not det:
         if a1 * g2 == a2 * g1 and b1 * g2 == b2 * g1:
             return None
-    elif b1 * g2 - b2 * g1 != c * det:
+    elif b1 * g2 - b2 * g1 + m * det:
         return None
-    key = (int(c.p), int(c.q))              # (hashing an fmpq is dear)
-    curve = _VERTICAL.get(key)
-    if curve is None:
-        if len(_VERTICAL) >= 256:
-            _VERTICAL.clear()
-        line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
-        curve = _VERTICAL[key] = Curve(line, line_is_physical(key[1], 0, -key[0], params[2]))
+    last = _LAST_VERTICAL[0]
+    if last[0] is not None and last[0] == m:
+        curve = last[1]
+    else:
+        c = -m
+        key = (int(c.p), int(c.q))              # (hashing an fmpq is dear)
+        curve = _VERTICAL.get(key)
+        if curve is None:
+            if len(_VERTICAL) >= 256:
+                _VERTICAL.clear()
+            line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
+            curve = _VERTICAL[key] = Curve(line, line_is_physical(key[1], 0, -key[0], params[2]))
+        _LAST_VERTICAL[0] = (m, curve)
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
     result.curves = [curve]
-    result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + result.curves[0])
+    result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + curve)
     return result
 
 
@@ -480,9 +515,12 @@ def solve_point(params: tuple, verify: bool | str = False, fast_path: bool = Tru
     result.realizable = realizability(params, values, has_physical_solution=result.has_physical_solution)
 
     def count(ts):
-        if result._points is None and cls.sets == [ts.name]:
-            return result.n_complex          # every solution belongs to the only set
-        return sum(1 for pt in result.points if ts.name in pt.sets)
+        pts = result._points
+        if pts is None:
+            if cls.sets == [ts.name]:
+                return result.n_complex      # every solution belongs to the only set
+            pts = result.points
+        return sum(1 for pt in pts if ts.name in pt.sets) if pts else 0
     result.table1, messages = table1_check(cls.triangular_sets, count, params)
     for msg in messages:
         result.warnings.append(msg)

@@ -175,3 +175,32 @@ def test_vertical_curve_route_matches_gcd_and_the_independent_route():
     params = _SAMPLERS["generic"](rng)
     cls = _classify(params)
     assert _vertical_curve(params, cls, cls.values) is None
+
+
+def test_vertical_curve_fixed_root_matches_the_specialised_line(monkeypatch):
+    # a line set's f free of the parameters has its root read once: it must be the root of f specialised at
+    # the point, and the route must answer alike when f is specialised at each point instead
+    import random as _random
+
+    from p3p_classify.engine import solve as _solve
+    from p3p_classify.engine.classify import classify_point as _classify
+    from p3p_classify.engine.specialise import univariate_at as _univariate_at
+    from p3p_classify.io.report import result_to_dict as _to_dict
+    from p3p_classify.research.strata import SAMPLERS as _SAMPLERS
+
+    rng = _random.Random(5)
+    cases = []
+    for name in ("b=0,a=1,q=2,p=r", "b=0,a=1,q=-2,p=-r"):
+        for _ in range(5):
+            params = _SAMPLERS[name](rng)
+            cls = _classify(params)
+            line = next(n for n in cls.sets if n in _solve._LINE_SETS)
+            fname, m = _solve._LINE_ROOTS[line]
+            if m is not None:
+                f = _univariate_at(fname, params, cls.values)
+                assert f.degree() == 1 and f[0] == m * f[1]           # m = -c, f(c) = 0
+            cases.append((params, cls, _to_dict(_solve._vertical_curve(params, cls, cls.values))))
+    monkeypatch.setattr(_solve, "_LINE_ROOTS", {n: (f, None) for n, (f, _) in _solve._LINE_ROOTS.items()})
+    monkeypatch.setattr(_solve, "_LAST_VERTICAL", [(None, None)])
+    for params, cls, want in cases:
+        assert _to_dict(_solve._vertical_curve(params, cls, cls.values)) == want
