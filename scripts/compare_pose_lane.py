@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare ``pose-batch`` of this tree (fast lane) with a reference tree's ``pose-batch``, byte for byte.
 
-    python3 tests/io/compare_pose_lane.py --reference /work/main [--lines 2000] [--unique 150] [--keep DIR]
+    python3 scripts/compare_pose_lane.py --reference /work/main [--lines 2000] [--unique 150] [--keep DIR]
 
 Input files (written to a temporary folder, or kept with ``--keep DIR``):
 
@@ -28,7 +28,7 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 OPTIONS = ([], ["--exact"], ["--echo-input"], ["--digits", "7"], ["--digits", "200"], ["--numbers", "binary"],

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare ``batch`` of this tree (fast lane) with a reference tree's ``batch``, byte for byte.
 
-    python3 tests/io/compare_lane.py --reference /work/main [--generic 100000] [--stratum 3000] [--bad 3000]
+    python3 scripts/compare_lane.py --reference /work/main [--generic 100000] [--stratum 3000] [--bad 3000]
 
 Three input files (written to a temporary folder, or kept with ``--keep DIR``):
 
@@ -27,7 +27,7 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
 KEYS = ("p", "q", "r", "a", "b")
