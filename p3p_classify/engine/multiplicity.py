@@ -7,6 +7,8 @@
   above each root of phi (k = the solutions with x a root of phi, over deg phi), each with
   I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
   A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
+  Since deg rho = the sum of I_P, each >= 1, rho of degree the number of distinct solutions makes every
+  solution simple: then rho is not factorised at all.
 * The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
   (at a rational solution, its exact value).  When every solution is rational this test comes first
   and the resultant only serves the singular ones.
@@ -76,12 +78,17 @@ def _from_resultant(params, points, which, factors=None) -> list:
     if conic_at("p1", params)[2] == 0 and conic_at("p2", params)[2] == 0:
         return list(which)          # neither has a nonzero constant y^2 coefficient
     if factors is not None:
+        if sum(f.degree() * m for f, m in factors) == len(points):
+            return _all_simple(which)
         sqf = [(fmpq_poly(f), m) for f, m in factors]
     else:
         F1, F2 = es_in_y(params)
         if not _monic_in_y(F1):
             F1, F2 = F2, F1
-        _, sqf = resultant_y(F1, F2).factor_squarefree()
+        rho = resultant_y(F1, F2)
+        if rho.degree() == len(points):
+            return _all_simple(which)
+        _, sqf = rho.factor_squarefree()
     phis = [pt.phi for pt in points]
     seen: list = []             # (phi, m, k) per distinct phi (solutions above conjugate x share them)
     left = []
@@ -104,6 +111,14 @@ def _from_resultant(params, points, which, factors=None) -> list:
         else:
             left.append(pt)
     return left
+
+
+def _all_simple(which) -> list:
+    """deg Res_y(p1, p2) = the sum of I_P over the affine solutions, each I_P >= 1: when it equals the number
+    of distinct solutions, every one is simple (exact: a degree and a count, no factorisation)."""
+    for pt in which:
+        pt.multiplicity = 1
+    return []
 
 
 def _rational(pt):
