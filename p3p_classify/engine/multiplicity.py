@@ -67,25 +67,27 @@ def resultant_y(F, G) -> fmpq_poly:
     return G[0] * G[0]
 
 
-def _monic_in_y(F) -> bool:
-    return len(F) == 3 and F[2].degree() == 0
+def _rows(conic) -> list[fmpq_poly]:
+    """The ``in_y`` form (three rows) of A x^2 + B x y + C y^2 + D x + E y + F from (A, B, C, D, E, F)."""
+    A, B, C, D, E, F = conic
+    return [fmpq_poly([F, D, A]), fmpq_poly([E, B]), fmpq_poly([C])]
 
 
 def _from_resultant(params, points, which, factors=None) -> list:
     """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
     docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
     factors with their multiplicities when already at hand (a set's f that is the resultant)."""
-    if conic_at("p1", params)[2] == 0 and conic_at("p2", params)[2] == 0:
+    K1, K2 = conic_at("p1", params), conic_at("p2", params)
+    if K1[2] == 0 and K2[2] == 0:
         return list(which)          # neither has a nonzero constant y^2 coefficient
     if factors is not None:
         if sum(f.degree() * m for f, m in factors) == len(points):
             return _all_simple(which)
         sqf = [(fmpq_poly(f), m) for f, m in factors]
     else:
-        F1, F2 = es_in_y(params)
-        if not _monic_in_y(F1):
-            F1, F2 = F2, F1
-        rho = resultant_y(F1, F2)
+        if K1[2] == 0:
+            K1, K2 = K2, K1
+        rho = resultant_y(_rows(K1), _rows(K2))
         if rho.degree() == len(points):
             return _all_simple(which)
         _, sqf = rho.factor_squarefree()
