@@ -75,9 +75,12 @@ def is_physical(pt, r) -> bool:
     if not pt.is_real:
         return False
     x = pt.x.rational
-    if x is not None and pt.y_of_x is not None:     # a rational solution: the values themselves
-        y = pt.y_of_x(x)
-        return physical_verdict(v > 0 for v in (x, y, v_value(x, y, fmpq(r))))
+    if x is not None:
+        if pt.y_of_x is not None:                   # a rational solution: the values themselves
+            y = pt.y_of_x(x)
+            return physical_verdict(v > 0 for v in (x, y, v_value(x, y, fmpq(r))))
+        if x <= 0:                                  # x rational and not positive: no balls needed
+            return False
     xb, yb = pt.balls(BASE_PREC)                   # balls first (rigorous), exact signs where they do not decide
     with precision(BASE_PREC):
         known = ball_physical(xb.real, yb.real, arb(r))
