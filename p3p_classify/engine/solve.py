@@ -183,15 +183,24 @@ _sort_key = cmp_to_key(_compare_points)
 
 class _QuadraticFibre:
     """The solutions above the roots of one irreducible phi of a set whose y-polynomial is quadratic:
-    c2 y^2 + c1 y + c0 over Q(x) = Q[x]/phi (what does not depend on the root is computed once)."""
+    c2 y^2 + c1 y + c0 over Q(x) = Q[x]/phi (what does not depend on the root is computed once).
+    ``x0``: the root when phi is linear (then the c_i are their values there)."""
 
-    def __init__(self, phi: fmpq_poly, coeffs):
+    def __init__(self, phi: fmpq_poly, coeffs, x0=None):
         self.phi = phi
+        self._double = None
+        self._psi_factors = None
+        if x0 is not None:          # phi = x - x0 up to a constant: the remainders are the values at x0
+            v0, v1, v2 = (c(x0) for c in coeffs)
+            self.c0, self.c1, self.c2 = fmpq_poly([v0]), fmpq_poly([v1]), fmpq_poly([v2])
+            disc = v1 * v1 - 4 * v2 * v0
+            self.disc = fmpq_poly([disc])
+            if disc == 0:
+                self._double = fmpq_poly([-v1 / (2 * v2)])
+            return
         c0, c1, c2 = (c % phi for c in coeffs)
         self.c0, self.c1, self.c2 = c0, c1, c2
         self.disc = (c1 * c1 - 4 * c2 * c0) % phi
-        self._double = None
-        self._psi_factors = None
         if self.disc == 0:
             self._double = (-c1 * inverse_mod(2 * c2, phi)) % phi
 
@@ -306,7 +315,8 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
             continue
         phi = fmpq_poly(factor)
         d = len(g) - 1          # y-degree of the set's polynomial on this stratum
-        init = g[d] % phi
+        x0 = -phi[0] / phi[1] if phi.degree() == 1 else None      # x rational: values, not remainders
+        init = g[d](x0) if x0 is not None else g[d] % phi
         if init == 0:
             if d == 0:
                 curve = True   # g vanishes on the whole vertical line
@@ -316,14 +326,13 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
         if d > 2:
             raise InternalError(f"{ts.name}: y-degree {d} is not supported")
         if d == 1:
-            if phi.degree() == 1:           # x rational: y = -g0(x) / g1(x), a constant mod phi
-                x0 = fmpq(-phi[0], phi[1])
-                h = fmpq_poly([-g[0](x0) / init[0]])
+            if x0 is not None:              # x rational: y = -g0(x) / g1(x), a constant mod phi
+                h = fmpq_poly([-g[0](x0) / init])
             else:
                 h = (-g[0] * inverse_mod(init, phi)) % phi
             points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
         else:
-            quadratic = _QuadraticFibre(phi, g)
+            quadratic = _QuadraticFibre(phi, g, x0)
             for x in roots_of_irreducible(factor):
                 points.extend(quadratic.roots(x, [ts.name]))
     return points, curve
