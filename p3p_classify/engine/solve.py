@@ -363,15 +363,21 @@ def _cheaper_y(ts: TriangularSet, params, values, factors) -> list[Point] | None
     return points
 
 
-def _merge(points: list[Point]) -> list[Point]:
+def _merge(groups: list[list[Point]]) -> list[Point]:
+    """The distinct points of the sets' lists (``groups``: one list per set).  One set's points are distinct
+    (distinct irreducible factors of its f, so distinct x; distinct y above each x), so a point is only
+    compared with the points of earlier sets."""
     out: list[Point] = []
-    for pt in points:
-        for seen in out:
-            if seen.same_as(pt):
-                seen.sets.extend(s for s in pt.sets if s not in seen.sets)
-                break
-        else:
-            out.append(pt)
+    for pts in groups:
+        earlier = len(out)
+        for pt in pts:
+            for i in range(earlier):
+                seen = out[i]
+                if seen.same_as(pt):
+                    seen.sets.extend(s for s in pt.sets if s not in seen.sets)
+                    break
+            else:
+                out.append(pt)
     return out
 
 
@@ -469,7 +475,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
     found: dict = {}
     for ts in cls.triangular_sets:
         pts, curve = _solve_set(ts, params, values, found)
-        collected.extend(pts)
+        collected.append(pts)
         infinite |= curve
     points = _merge(collected)
     result = SolveResult(params, cls, points, infinite)
