@@ -67,6 +67,20 @@ def resultant_y(F, G) -> fmpq_poly:
     return G[0] * G[0]
 
 
+def _high_degree(K1, K2):
+    """deg Res_y(p1, p2) when it is 4 or 3, else None, from the conic coefficients (A, B, C, D, E, F) of p1, p2
+    (p1's C nonzero): the x^4 and x^3 coefficients of :func:`resultant_y` of their rows, written out.  With
+    u = C1 A2 - A1 C2, w = C1 B2 - B1 C2, z = B1 A2 - A1 B2 (the top coefficients of f2 g0 - f0 g2, f2 g1 - f1 g2,
+    f1 g0 - f0 g1) and u1, w0, z2 the next ones: x^4: u^2 - w z; x^3: 2 u u1 - (w z2 + w0 z)."""
+    A1, B1, C1, D1, E1, _ = K1
+    A2, B2, C2, D2, E2, _ = K2
+    u, w, z = C1 * A2 - A1 * C2, C1 * B2 - B1 * C2, B1 * A2 - A1 * B2
+    if u * u != w * z:
+        return 4
+    u1, w0, z2 = C1 * D2 - D1 * C2, C1 * E2 - E1 * C2, B1 * D2 + E1 * A2 - A1 * E2 - D1 * B2
+    return 3 if 2 * u * u1 != w * z2 + w0 * z else None
+
+
 def _rows(conic) -> list[fmpq_poly]:
     """The ``in_y`` form (three rows) of A x^2 + B x y + C y^2 + D x + E y + F from (A, B, C, D, E, F)."""
     A, B, C, D, E, F = conic
@@ -87,6 +101,8 @@ def _from_resultant(params, points, which, factors=None) -> list:
     else:
         if K1[2] == 0:
             K1, K2 = K2, K1
+        if len(points) >= 3 and _high_degree(K1, K2) == len(points):
+            return _all_simple(which)
         rho = resultant_y(_rows(K1), _rows(K2))
         if rho.degree() == len(points):
             return _all_simple(which)
