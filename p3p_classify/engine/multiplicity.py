@@ -7,6 +7,8 @@
   above each root of phi (k = the solutions with x a root of phi, over deg phi), each with
   I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
   A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
+  Since deg rho = the sum of I_P, each >= 1, rho of degree the number of distinct solutions makes every
+  solution simple: then rho is not factorised at all.
 * The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
   (at a rational solution, its exact value).  When every solution is rational this test comes first
   and the resultant only serves the singular ones.
@@ -65,23 +67,46 @@ def resultant_y(F, G) -> fmpq_poly:
     return G[0] * G[0]
 
 
-def _monic_in_y(F) -> bool:
-    return len(F) == 3 and F[2].degree() == 0
+def _high_degree(K1, K2):
+    """deg Res_y(p1, p2) when it is 4 or 3, else None, from the conic coefficients (A, B, C, D, E, F) of p1, p2
+    (p1's C nonzero): the x^4 and x^3 coefficients of :func:`resultant_y` of their rows, written out.  With
+    u = C1 A2 - A1 C2, w = C1 B2 - B1 C2, z = B1 A2 - A1 B2 (the top coefficients of f2 g0 - f0 g2, f2 g1 - f1 g2,
+    f1 g0 - f0 g1) and u1, w0, z2 the next ones: x^4: u^2 - w z; x^3: 2 u u1 - (w z2 + w0 z)."""
+    A1, B1, C1, D1, E1, _ = K1
+    A2, B2, C2, D2, E2, _ = K2
+    u, w, z = C1 * A2 - A1 * C2, C1 * B2 - B1 * C2, B1 * A2 - A1 * B2
+    if u * u != w * z:
+        return 4
+    u1, w0, z2 = C1 * D2 - D1 * C2, C1 * E2 - E1 * C2, B1 * D2 + E1 * A2 - A1 * E2 - D1 * B2
+    return 3 if 2 * u * u1 != w * z2 + w0 * z else None
+
+
+def _rows(conic) -> list[fmpq_poly]:
+    """The ``in_y`` form (three rows) of A x^2 + B x y + C y^2 + D x + E y + F from (A, B, C, D, E, F)."""
+    A, B, C, D, E, F = conic
+    return [fmpq_poly([F, D, A]), fmpq_poly([E, B]), fmpq_poly([C])]
 
 
 def _from_resultant(params, points, which, factors=None) -> list:
     """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
     docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
     factors with their multiplicities when already at hand (a set's f that is the resultant)."""
-    if conic_at("p1", params)[2] == 0 and conic_at("p2", params)[2] == 0:
+    K1, K2 = conic_at("p1", params), conic_at("p2", params)
+    if K1[2] == 0 and K2[2] == 0:
         return list(which)          # neither has a nonzero constant y^2 coefficient
     if factors is not None:
+        if sum(f.degree() * m for f, m in factors) == len(points):
+            return _all_simple(which)
         sqf = [(fmpq_poly(f), m) for f, m in factors]
     else:
-        F1, F2 = es_in_y(params)
-        if not _monic_in_y(F1):
-            F1, F2 = F2, F1
-        _, sqf = resultant_y(F1, F2).factor_squarefree()
+        if K1[2] == 0:
+            K1, K2 = K2, K1
+        if len(points) >= 3 and _high_degree(K1, K2) == len(points):
+            return _all_simple(which)
+        rho = resultant_y(_rows(K1), _rows(K2))
+        if rho.degree() == len(points):
+            return _all_simple(which)
+        _, sqf = rho.factor_squarefree()
     phis = [pt.phi for pt in points]
     seen: list = []             # (phi, m, k) per distinct phi (solutions above conjugate x share them)
     left = []
@@ -104,6 +129,14 @@ def _from_resultant(params, points, which, factors=None) -> list:
         else:
             left.append(pt)
     return left
+
+
+def _all_simple(which) -> list:
+    """deg Res_y(p1, p2) = the sum of I_P over the affine solutions, each I_P >= 1: when it equals the number
+    of distinct solutions, every one is simple (exact: a degree and a count, no factorisation)."""
+    for pt in which:
+        pt.multiplicity = 1
+    return []
 
 
 def _rational(pt):
