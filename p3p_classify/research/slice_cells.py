@@ -56,7 +56,7 @@ def lower_cells(sl: Slice, x_range, y_range, fibres: bool = True) -> dict:
     for left, right in zip(bounds, bounds[1:]):
         xs = sample_between(left, right)
         for z, through in _sections(in_y, xs, y0, y1):
-            P1, P2, V = (_at_x(P, xs) for P in (sl.P1, sl.P2, sl.V))
+            P1, P2, V = (_fixed(P, 0, xs) for P in (sl.P1, sl.P2, sl.V))
             counts = dict(count_solutions(NumberField(fmpq_poly(z.poly), z), P1, P2, V))
             counts.pop("physical_multiplicities", None)
             arcs.append({"x": [left.digits(12), right.digits(12)], "x_sample": str(xs), "y_sample": _algebraic(z),
@@ -72,7 +72,7 @@ def _fibre(sl: Slice, in_y, alpha, y0: fmpq, y1: fmpq) -> dict:
     its exact counts over K."""
     from p3p_classify.research import numberfield as nf
     K = nf.NumberField(fmpq_poly(alpha.poly), alpha)
-    over = [(i, nf._trim(_in_y_over(K, f))) for i, f in enumerate(in_y)]
+    over = [(i, nf._in_u(K, f, 1)) for i, f in enumerate(in_y)]   # f in (X, Y), X the field's generator
     over = [(i, g) for i, g in over if len(g) > 1]
     F = [fmpq_poly([1])]          # the squarefree lcm of the curves over alpha (gcds of small degree only)
     for _, g in over:
@@ -88,7 +88,7 @@ def _fibre(sl: Slice, in_y, alpha, y0: fmpq, y1: fmpq) -> dict:
     segments = []
     for (_, below), (above, _) in zip(ends, ends[1:]):
         ys = (below + above) / 2
-        P1, P2, V = (_at_y(P, ys) for P in (sl.P1, sl.P2, sl.V))
+        P1, P2, V = (_fixed(P, 1, ys) for P in (sl.P1, sl.P2, sl.V))
         counts = dict(nf.count_solutions(K, P1, P2, V))
         counts.pop("physical_multiplicities", None)
         segments.append({"y": [str(below), str(above)], "y_sample": str(ys), **counts})
@@ -98,21 +98,6 @@ def _fibre(sl: Slice, in_y, alpha, y0: fmpq, y1: fmpq) -> dict:
 def _digits(lo: fmpq, hi: fmpq) -> str:
     from flint import arb
     return (arb(lo) + (arb(hi) - arb(lo)) / 2).str(12, radius=False)
-
-
-def _in_y_over(K, f) -> list:
-    """f in XY with X = the field's generator: its coefficients in Y, reduced in K (low degree first)."""
-    rows: dict = {}
-    for (i, j), c in f.to_dict().items():
-        rows.setdefault(j, {})[i] = c
-    out = []
-    for j in range(max(rows, default=-1) + 1):
-        d = rows.get(j, {})
-        dense = [fmpq(0)] * (max(d, default=-1) + 1)
-        for i, c in d.items():
-            dense[i] = c
-        out.append(K.reduce(fmpq_poly(dense)))
-    return out
 
 
 def _squarefree(K, F) -> list:
@@ -190,21 +175,12 @@ def _vanishes_in(K, g, lo: fmpq, hi: fmpq) -> bool:
         hr, prec = nf._isolate(K, h, next_precision(prec, "deciding which border curves meet at a point"), tol=True)
 
 
-def _at_y(P, ys: fmpq):
-    """P in (X, Y, x, y) with Y = ys, as a polynomial in (t, x, y) of the number-field module (t = X)."""
+def _fixed(P, axis: int, value: fmpq):
+    """P in (X, Y, x, y) with the axis ``axis`` (0: X, 1: Y) set to ``value``, as a polynomial in
+    (t, x, y) of the number-field module, t the other axis."""
     from p3p_classify.research.numberfield import TXY
     out: dict = {}
-    for (i, j, k, m), c in P.to_dict().items():
-        key = (i, k, m)
-        out[key] = out.get(key, fmpq(0)) + c * ys ** j
-    return TXY.from_dict({e: c for e, c in out.items() if c != 0})
-
-
-def _at_x(P, xs: fmpq):
-    """P in (X, Y, x, y) with X = xs, as a polynomial in (t, x, y) of the number-field module (t = Y)."""
-    from p3p_classify.research.numberfield import TXY
-    out: dict = {}
-    for (i, j, k, m), c in P.to_dict().items():
-        key = (j, k, m)
-        out[key] = out.get(key, fmpq(0)) + c * xs ** i
+    for exps, c in P.to_dict().items():
+        key = (exps[1 - axis],) + exps[2:]
+        out[key] = out.get(key, fmpq(0)) + c * value ** exps[axis]
     return TXY.from_dict({e: c for e, c in out.items() if c != 0})
