@@ -27,7 +27,7 @@ False
 """
 from __future__ import annotations
 
-from math import gcd as _gcd
+from math import gcd as _gcd, lcm
 
 from flint import arb, fmpq, fmpq_poly
 
@@ -119,9 +119,7 @@ def curve_is_physical(curve, r) -> bool:
     coeffs = dict(zip(curve.monoms(), curve.coeffs()))
     zero = _ZERO
     al, be, ga = coeffs.get((1, 0), zero), coeffs.get((0, 1), zero), coeffs.get((0, 0), zero)
-    m = int(al.q)
-    m = m * int(be.q) // _gcd(m, int(be.q))
-    m = m * int(ga.q) // _gcd(m, int(ga.q))
+    m = lcm(int(al.q), int(be.q), int(ga.q))
     return line_is_physical(*(int(v.p) * (m // int(v.q)) for v in (al, be, ga)), r)
 
 
