@@ -50,6 +50,7 @@ MAIN_BRANCH = "TS1"
 
 #: working precision (bits) of the certification
 FAST_PREC = 160
+_CERTIFIED_BITS = FAST_PREC - 16     # the relative accuracy of a certified enclosure (interval Newton's margin)
 
 _X, _Y = 5, 6          # positions of x and y in the exponent tuples of FLINT_RING
 
@@ -63,7 +64,7 @@ class MainBranch:
     y_init: str | None      # condition name of g's y-coefficient g1 (None: g1 depends on x, h = g)
     y_equation: str         # the table polynomial h (linear in y) that gives y
     padded: tuple           # (i, k): coefficient i needs den^k to bring the quartic's integers to one degree
-    pick_quartic: object = field(repr=False, default=None)  # the quartic's integers from the classifier's tuple
+    pick_quartic: object = field(repr=False, default=None)  # (ints, den) -> the quartic's integers, one degree
     init_index: int | None = field(repr=False, default=None)  # position of y_init in the classifier's tuple
     y_coefficients: object = field(repr=False, default=None)  # compiled coefficients of h0, then h1
     y_split: int = 0                                     # how many of them belong to h0
@@ -117,8 +118,16 @@ def _read(row: TriangularSet) -> MainBranch | None:
     deg = [int(ev.degrees[ev.index[n]]) for n in quartic]
     y_coefficients, widths = coefficient_function(best)
     padded = tuple((i, max(deg) - d) for i, d in enumerate(deg) if d < max(deg))
-    return MainBranch(row, quartic, y_init, best, padded, ev.getter(quartic),
+    return MainBranch(row, quartic, y_init, best, padded, _quartic_picker([ev.index[n] for n in quartic], padded),
                       None if y_init is None else ev.index[y_init], y_coefficients, widths[0])
+
+
+def _quartic_picker(indices: list, padded: tuple):
+    """``(ints, den) -> [den^k0 ints[i0], ...]``: f's coefficients from the classifier's tuple brought to
+    one degree, as one compiled expression (this runs once per instance)."""
+    pad = dict(padded)
+    terms = [f"ints[{i}]" + "*den" * pad.get(k, 0) for k, i in enumerate(indices)]
+    return eval(f"lambda ints, den: [{', '.join(terms)}]")  # noqa: S307 - our own expression
 
 
 def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
@@ -136,9 +145,7 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
         return None
     # f's coefficients from the classifier: den^deg(c) * c, brought to one power of den
     den = values.den
-    coeffs = list(mb.pick_quartic(values.ints))
-    for i, k in mb.padded:
-        coeffs[i] *= den if k == 1 else den ** k
+    coeffs = mb.pick_quartic(values.ints, den)
     if isinstance(den, int):
         g = gcd(*coeffs)
         coeffs = tuple([c // g for c in coeffs]) if g > 1 else tuple(coeffs)
@@ -168,8 +175,8 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
             physical = ball_physical(enclosure, y, rb)
             if physical is None:
                 return None         # a sign is undecided at this precision
-            pt = CertifiedPoint(CertifiedRoot(coeffs, enclosure, interval, FAST_PREC - 16, quartic.lead),
-                                h0, h1, acb(y), FAST_PREC - 16, sets=(mb.row.name,))
+            pt = CertifiedPoint(CertifiedRoot(coeffs, enclosure, interval, _CERTIFIED_BITS, quartic.lead),
+                                h0, h1, acb(y), _CERTIFIED_BITS, (mb.row.name,))
             pt.physical = physical
             points.append(pt)
     finally:
