@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+import warnings
 
 from p3p_classify.cli.args import positive_int
 from p3p_classify.errors import InputError
@@ -59,20 +60,27 @@ def _show_progress(mode: str) -> bool:
 def cmd_dataset(ns) -> int:
     from p3p_classify.cli.geometry import write_text
     from p3p_classify.geometry.generator import GenerationFailed
-    from p3p_classify.groundtruth.datasets import dataset, write_dataset
+    from p3p_classify.groundtruth.datasets import DatasetNote, dataset, write_dataset
     if ns.mix and ns.kind:
         print("error: give --kind or --mix, not both", file=sys.stderr)
         return 2
     kinds = ["mix"] if ns.mix else (ns.kind or ["generic"])
     try:
-        recs = dataset(kinds, ns.n, ns.seed, workers=ns.workers, mapper=scheduler_map(ns.scheduler),
-                       relabel=ns.relabel, fov_deg=ns.fov,
-                       depth_range=ns.depth_range, world_offset=ns.world_offset,
-                       focal=(ns.focal, 0, 0), rounding=not ns.no_rounding,
-                       progress=_progress(_show_progress(ns.progress), "dataset"))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", DatasetNote)
+            recs = dataset(kinds, ns.n, ns.seed, workers=ns.workers, mapper=scheduler_map(ns.scheduler),
+                           relabel=ns.relabel, fov_deg=ns.fov,
+                           depth_range=ns.depth_range, world_offset=ns.world_offset,
+                           focal=(ns.focal, 0, 0), rounding=not ns.no_rounding,
+                           progress=_progress(_show_progress(ns.progress), "dataset"))
     except GenerationFailed as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    for w in caught:            # how a mix departs from its blend, in words; other warnings as they came
+        if issubclass(w.category, DatasetNote):
+            print(f"note: {w.message}", file=sys.stderr)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     fmt = ns.format
     if ns.output == "-" and fmt in (None, "jsonl"):
         status = write_text(ns.output, (json.dumps(r) + "\n" for r in recs))

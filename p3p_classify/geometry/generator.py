@@ -59,7 +59,8 @@ from p3p_classify.table.polynomials import condition_value, full_polynomial
 from p3p_classify.table.formulas import cosine_parameters, v_value
 from p3p_classify.engine.points import exact_form
 
-__all__ = ["generate", "scenes", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "UNREACHABLE", "GenerationFailed"]
+__all__ = ["generate", "scenes", "cayley", "KINDS", "CURVE_KINDS", "STRATA", "RIGHT_ANGLES", "UNREACHABLE",
+           "GenerationFailed"]
 
 
 class GenerationFailed(RuntimeError):
@@ -134,6 +135,12 @@ STRATA = {
     "coplanar rays": (_b_coplanar, ()),
     "coplanar rays,K=0": (_b_coplanar, ("K",)),
 }
+
+#: kind -> the angles its bearing construction makes right (90 degrees): no field of view of 90 degrees
+#: or less holds two rational unit bearings at a right angle (each would lie exactly 45 degrees off the
+#: axis, and cos 45 = sqrt(2)/2 is irrational)
+RIGHT_ANGLES = {kind: {_b_r0: ("AOB",), _b_pr0: ("AOB", "BOC")}[build]
+                for kind, (build, _) in STRATA.items() if build in (_b_r0, _b_pr0)}
 
 UNREACHABLE = {
     "seed I0=0": "the Gram determinant of unit rays with I0 = 0 is 3/4, not a rational square, so no "

@@ -21,7 +21,8 @@ Each record is one labelled scene (A, B, C, and a fourth point D) built by
 
 Options: ``relabel`` (``none``, ``random``: one random labelling per scene, ``all``: the six
 labellings as six records), ``fov_deg`` (every bearing within half that angle of the optical
-axis), ``depth_range`` (the scene scaled so that |OA|, |OB|, |OC| lie in it), ``world_offset``
+axis; the kinds of :data:`~p3p_classify.geometry.generator.RIGHT_ANGLES` need more than 90 degrees,
+see :func:`kinds_outside_fov`), ``depth_range`` (the scene scaled so that |OA|, |OB|, |OC| lie in it), ``world_offset``
 (the world origin moved by a random vector of that size: the generator's world frame is already a
 random rotation and translation).
 
@@ -38,6 +39,7 @@ import itertools
 import json
 import math
 import random
+import warnings
 
 from flint import arb, fmpq
 
@@ -45,14 +47,14 @@ from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.exact.rationals import to_rational
-from p3p_classify.geometry.generator import KINDS, generate
+from p3p_classify.geometry.generator import KINDS, RIGHT_ANGLES, generate
 from p3p_classify.geometry.pose import solve_scene
 from p3p_classify.geometry.scenes import scene
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.table.polynomials import condition_value
 
 __all__ = ["dataset", "scene_records", "rounding_control", "pose_distance", "load_dataset", "write_dataset",
-           "check_records", "MIX", "RELABEL", "ROUNDING_ANGLE_TOL"]
+           "check_records", "kinds_outside_fov", "SceneNotPlaced", "DatasetNote", "MIX", "RELABEL", "ROUNDING_ANGLE_TOL"]
 
 #: the blend of ``--mix``: kind -> weight (each scene draws its kind with these odds)
 MIX = {"generic": 4, "danger-cylinder": 2, **{k: 1 for k in KINDS if k not in ("generic", "danger-cylinder")}}
@@ -60,6 +62,26 @@ RELABEL = ("none", "random", "all")
 #: float bearings have irrational cosines; the rounding control solves them on rational unit bearings this close
 ROUNDING_ANGLE_TOL = fmpq(1, 10**40)
 FLOAT_ARRAYS = ("world", "bearings", "image_points", "K")
+
+
+class SceneNotPlaced(InputError):
+    """No scene of a kind met the field of view / depth range within the attempt budget (rejection sampling)."""
+
+
+def kinds_outside_fov(fov_deg) -> tuple:
+    """The kinds no scene of which fits a field of view of ``fov_deg`` degrees (None: no limit): those with
+    a right angle between two bearings (:data:`~p3p_classify.geometry.generator.RIGHT_ANGLES`) when
+    ``fov_deg`` <= 90.  Two bearings within 45 degrees of the axis are at most 90 degrees apart, and exactly
+    90 only at 45 degrees each, where cos 45 = sqrt(2)/2 is not the rational coordinate of a unit bearing.
+
+    >>> kinds_outside_fov(60)
+    ('r=0,a+b=1', 'r=0,a+b=1,I8=0', 'p=r=0', 'p=r=0,a+b=1')
+    >>> kinds_outside_fov(120), kinds_outside_fov(None)
+    ((), ())
+    """
+    if fov_deg is None or fov_deg > 90:
+        return ()
+    return tuple(RIGHT_ANGLES)
 
 
 def _q(text) -> fmpq:
@@ -215,8 +237,8 @@ def scene_records(kind: str, rng: random.Random, *, relabel: str = "none", fov_d
         if base is not None:
             break
     else:
-        raise InputError(f"no {kind} scene within the field of view / depth range in {attempts} attempts: "
-                         "widen --fov or --depth-range")
+        raise SceneNotPlaced(f"no {kind} scene within the field of view / depth range in {attempts} attempts: "
+                             "widen --fov or --depth-range")
     world, bearings, R, t = base
     perms = {"none": [(0, 1, 2)], "random": [tuple(rng.sample(range(3), 3))],
              "all": list(itertools.permutations(range(3)))}[relabel]
@@ -230,13 +252,23 @@ def scene_records(kind: str, rng: random.Random, *, relabel: str = "none", fov_d
 
 
 def _scene_task(args):
+    """(the records of one scene, the kinds a mix drew but could not place within the field of view)."""
     kind, seed, index, options = args
     # one generator per scene, seeded from (seed, kind, index): the same records for any --workers
     rng = random.Random(f"{seed}:{kind}:{index}")
-    if kind == "mix":
-        names = list(MIX)
+    if kind != "mix":
+        return scene_records(kind, rng, **options), ()
+    names = [k for k in MIX if k not in kinds_outside_fov(options.get("fov_deg"))]
+    missed: list = []
+    while True:         # a kind that rejection sampling cannot place: draw again from the others
         kind = rng.choices(names, weights=[MIX[k] for k in names])[0]
-    return scene_records(kind, rng, **options)
+        try:
+            return scene_records(kind, rng, **options), tuple(missed)
+        except SceneNotPlaced:
+            missed.append(kind)
+            names.remove(kind)
+            if not names:
+                raise
 
 
 def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=None, mapper=None,
@@ -254,6 +286,11 @@ def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=No
             raise InputError(f"unknown kind {k!r}; the kinds are: " + "; ".join(f"'{x}'" for x in KINDS) + "; or 'mix'")
     if not isinstance(n, int) or n < 1:
         raise InputError(f"n must be a positive integer, got {n!r}")
+    outside = [k for k in kinds if k in kinds_outside_fov(options.get("fov_deg"))]
+    if outside:
+        raise InputError(f"kind {outside[0]!r} has a right angle ({' and '.join(RIGHT_ANGLES[outside[0]])}) between two "
+                         f"bearings, and a field of view of {options['fov_deg']:g} degrees holds none (90 or less "
+                         "never does): give --fov above 90")
     tasks = [(k, seed, i, options) for k in kinds for i in range(n)]
     if mapper is not None:
         groups = _with_progress(mapper(_scene_task, tasks), len(tasks), progress)
@@ -264,11 +301,25 @@ def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=No
             groups = _with_progress(groups, len(tasks), progress)
     else:
         groups = _with_progress(map(_scene_task, tasks), len(tasks), progress)
-    out = []
-    for scene_id, group in enumerate(groups):
+    out, missed = [], {}
+    for scene_id, (group, kinds_missed) in enumerate(groups):
         for rec in group:
             out.append({"id": len(out), "scene_id": scene_id, **rec})
+        for k in kinds_missed:
+            missed[k] = missed.get(k, 0) + 1
+    left_out = list(kinds_outside_fov(options.get("fov_deg"))) if "mix" in kinds else []
+    if left_out or missed:
+        notes = [f"the blend leaves out {', '.join(left_out)} (a right angle between two bearings does not fit a "
+                 f"{options['fov_deg']:g} degree field of view)"] if left_out else []
+        if missed:
+            notes.append(", ".join(f"{k} ({count} draw{'s' if count > 1 else ''})" for k, count in missed.items())
+                         + " found no scene within the field of view / depth range and drew again from the other kinds")
+        warnings.warn(DatasetNote("mix: " + "; ".join(notes)), stacklevel=2)
     return out
+
+
+class DatasetNote(UserWarning):
+    """How a ``mix`` dataset departs from the :data:`MIX` blend (kinds left out or drawn again)."""
 
 
 def _with_progress(groups, total, progress):

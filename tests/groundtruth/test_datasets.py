@@ -163,3 +163,32 @@ def test_files_that_are_not_datasets_are_refused_in_words(tmp_path):
         load_dataset(str(tmp_path / "junk.bin"))
     with pytest.raises(FileNotFoundError):
         load_dataset(str(tmp_path / "missing.parquet"))
+
+
+def test_fov_of_90_or_less_has_no_right_angle_kind():
+    from p3p_classify.geometry.generator import RIGHT_ANGLES
+    # an explicit kind with a right angle is refused before any work, in words
+    with pytest.raises(InputError, match=r"right angle \(AOB and BOC\).*above 90"):
+        dataset(["p=r=0"], n=1, fov_deg=90)
+    # a mix leaves those kinds out and says so; every record fits the field of view
+    with pytest.warns(UserWarning, match="leaves out r=0,a"):
+        recs = dataset(["mix"], n=30, seed=3, fov_deg=80, rounding=False)
+    assert len(recs) == 30 and not {r["kind"] for r in recs} & set(RIGHT_ANGLES)
+    assert all(b[2] >= np.cos(np.radians(40)) for r in recs for b in r["bearings"])
+    # the right-angle kinds do exist with a wider field of view (the claim is about 90 degrees only)
+    recs = dataset(["p=r=0"], n=2, seed=1, fov_deg=120, rounding=False)
+    assert all({"p", "r"} <= set(r["vanishing"]) for r in recs)
+
+
+def test_mix_draws_again_when_a_kind_finds_no_scene(monkeypatch):
+    import p3p_classify.groundtruth.datasets as ds
+    real = ds.scene_records
+
+    def picky(kind, rng, **options):          # one kind never fits: the mix must go on without it
+        if kind == "K=0":
+            raise ds.SceneNotPlaced("no K=0 scene within the field of view")
+        return real(kind, rng, **options)
+    monkeypatch.setattr(ds, "scene_records", picky)
+    with pytest.warns(UserWarning, match=r"K=0 \(\d+ draws?\) found no scene"):
+        recs = dataset(["mix"], n=40, seed=5, rounding=False)
+    assert len(recs) == 40 and "K=0" not in {r["kind"] for r in recs}
