@@ -34,7 +34,7 @@ from math import gcd
 from flint import acb, arb, arb_poly, ctx, fmpz_poly
 
 from p3p_classify.engine.classify import TABLE_BY_NAME, condition_evaluator
-from p3p_classify.engine.physical import ball_physical
+from p3p_classify.engine.physical import BALL_ZERO, ball_physical
 from p3p_classify.engine.points import CertifiedPoint
 from p3p_classify.engine.specialise import equivalent_y_equation
 from p3p_classify.exact.isolation import BallPolynomial
@@ -169,7 +169,7 @@ def certified_main_branch(params: tuple, values) -> list[CertifiedPoint] | None:
         rb = arb(params[2])
         for enclosure, interval in roots:
             d = b1(enclosure)
-            if d.contains(0):
+            if d.contains(BALL_ZERO):
                 return None         # h1(x0) != 0 not certified: let the exact route decide
             y = -b0(enclosure) / d
             physical = ball_physical(enclosure, y, rb)

@@ -96,11 +96,16 @@ def ball_physical(x: arb, y: arb, r: arb) -> bool | None:
     (:func:`physical_verdict` on the balls' signs; where x > 0 and y > 0 are certified its verdict is
     v's sign, read off directly -- the fast path's common case, without building the verdict's input.)
     """
-    if x > 0 and y > 0:     # v only matters now
+    zero = BALL_ZERO        # (an arb: comparing with the int 0 converts it at every comparison)
+    if x > zero and y > zero:     # v only matters now
         v = v_value(x, y, r)
-        return True if v > 0 else False if v <= 0 else None
-    return physical_verdict((True if x > 0 else False if x <= 0 else None,
-                             True if y > 0 else False if y <= 0 else None))
+        return True if v > zero else False if v <= zero else None
+    return physical_verdict((True if x > zero else False if x <= zero else None,
+                             True if y > zero else False if y <= zero else None))
+
+
+#: the exact ball 0
+BALL_ZERO = arb(0)
 
 
 # ---- curves of solutions --------------------------------------------------------------------------
