@@ -25,6 +25,7 @@ __all__ = ["ball_to_decimal", "rational_digits", "rational_digits_by_integers", 
            "digits_of_balls"]
 
 _LOG10_2 = log10(2)
+_LOG10_5 = log10(5)
 
 #: operands up to about this many bits are rounded in Python ints (cheaper than flint's for small
 #: numbers, and no conversion), larger ones in flint's fmpz (fast products and divisions)
@@ -149,6 +150,17 @@ def ball_to_decimal(x: arb, digits: int) -> str:
     m, e = x.mid().man_exp()
     if m == 0:
         return "0"
+    if e < 0:
+        # The usual ball: m odd, so m / 2^k = m 5^k / 10^k has as many significant digits as m 5^k (no
+        # trailing zero).  When that is more than ``digits`` and the operands are small, one correctly
+        # rounded division of the decimal module (in C) gives the text, with exactly ``digits`` digits
+        # (no padding to do); the integer route below gives the same text, at more Python operations.
+        k = -int(e)
+        bits = m.bit_length()
+        if bits + k + 4 * digits <= _SMALL_BITS and (bits - 1) * _LOG10_2 + k * _LOG10_5 > digits + 1:
+            value = _decimal_context(digits).divide(Decimal(int(m)), Decimal(1 << k))
+            if -25 < value.adjusted() < 25:
+                return format(value, "f")
     N, E, _ = round_to_digits(abs(m), 1, digits, int(e))
     return format_decimal(m < 0, str(N), E)
 

@@ -327,6 +327,8 @@ def coefficient_function(name: str):
         for i in range(width):
             c = by_key.get((i, j))
             monomials = [] if c is None else [_monomial_code(int(k), e) for e, k in c.to_dict().items()]
+            # a positive monomial first: "1 - a + b" costs two operations, "-a + b + 1" three
+            monomials.sort(key=lambda m: m.startswith("-"))
             codes.append(" + ".join(monomials).replace("+ -", "- ") or "0")
     source = f"lambda {', '.join(PARAMETERS)}: ({', '.join(codes)},)"
     f = eval(compile(source, f"<coefficients of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
