@@ -158,7 +158,7 @@ def ball_to_decimal(x: arb, digits: int) -> str:
         k = -int(e)
         bits = m.bit_length()
         if bits + k + 4 * digits <= _SMALL_BITS and (bits - 1) * _LOG10_2 + k * _LOG10_5 > digits + 1:
-            value = _decimal_context(digits).divide(Decimal(int(m)), Decimal(1 << k))
+            value = (_CONTEXTS.get(digits) or _decimal_context(digits)).divide(Decimal(int(m)), Decimal(1 << k))
             if -25 < value.adjusted() < 25:
                 return format(value, "f")
     N, E, _ = round_to_digits(abs(m), 1, digits, int(e))
@@ -180,7 +180,7 @@ def rational_digits(q, digits: int) -> str:
     if p == 0:
         return "0"
     if p.bit_length() + d.bit_length() + 4 * digits <= _SMALL_BITS:
-        value = _decimal_context(digits).divide(Decimal(p), Decimal(d))
+        value = (_CONTEXTS.get(digits) or _decimal_context(digits)).divide(Decimal(p), Decimal(d))
         if -25 < value.adjusted() < 25:
             return format(value, "f")            # plain notation (independent of any decimal context)
         negative, coefficient, exponent = value.as_tuple()

@@ -218,8 +218,9 @@ def real_roots_of(coeffs: tuple, F: BallPolynomial):
 
 def _certify_seeds(F: BallPolynomial, fl, approx, want):
     """Certified (enclosure, interval) pairs from the ``want`` most nearly real seeds, ascending, or None."""
-    if want < len(approx):      # the want smallest |imag| / (1 + |real|), ties in the seeds' order (a stable sort)
-        approx = sorted(approx, key=_realness)[:want]
+    if want < len(approx):      # the want smallest |imag| / (1 + |real|), ties in the seeds' order
+        realness = [abs(z.imag) / (1 + abs(z.real)) for z in approx]
+        approx = [approx[k] for k in sorted(range(len(approx)), key=realness.__getitem__)[:want]]
     try:
         seeds = sorted([_polish(fl, z.real, 1) for z in approx])      # (float or complex z)
     except (OverflowError, ZeroDivisionError):
@@ -235,10 +236,6 @@ def _certify_seeds(F: BallPolynomial, fl, approx, want):
             return None
         out.append(got)
     return out
-
-
-def _realness(z: complex) -> float:
-    return abs(z.imag) / (1 + abs(z.real))
 
 
 def _integer_in(t: arb):
