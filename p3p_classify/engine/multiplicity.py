@@ -161,15 +161,17 @@ def _sheared(P, t):
 def intersection_multiplicities(params, points, resultant_factors=None) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
 
-    All solutions rational: det J at each, exactly, and the resultant for the singular ones; otherwise
-    the resultant first (one factorisation decides most), det J for what it leaves.  Then the shears.
+    All solutions rational and the resultant not at hand: det J at each, exactly, and the resultant for the
+    singular ones; otherwise the resultant first (one factorisation, or none when its factors are at hand,
+    decides most), det J for what it leaves.  Then the shears.
     ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
     if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them).
     """
     if not points:
         return
-    rational = [_rational(pt) for pt in points]
-    if None not in rational:
+    # the resultant's factors at hand (a set's f): it decides first, without any factorisation
+    rational = [_rational(pt) for pt in points] if resultant_factors is None else None
+    if rational is not None and None not in rational:
         singular = []
         conics = conic_at("p1", params), conic_at("p2", params)
         for pt, (x, y) in zip(points, rational):

@@ -214,9 +214,12 @@ def _lin_digits(point: Point, n: int) -> str:
     """Digits of y = h(x) straight from x's ball (no minimal polynomial needed)."""
     if point.x.rational is not None:
         return rational_digits(point.y_of_x(point.x.rational), n)
-    if point.y_of_x.degree() <= 0:          # y rational although x is not
-        return rational_digits(point.y_of_x[0] if point.y_of_x.degree() == 0 else 0, n)
-    if point.is_zero([fmpq_poly([0]), fmpq_poly([1])]):   # decided exactly: a ball of 0 never gets tight
+    h = point.y_of_x
+    if h.degree() <= 0:                     # y rational although x is not
+        return rational_digits(h[0] if h.degree() == 0 else 0, n)
+    # y = 0 is decided exactly first (a ball of 0 never gets tight): h reduced mod phi, nonzero, is not a
+    # multiple of x's minimal polynomial, so h(x) != 0 at once; else the exact test
+    if h.degree() >= point.phi.degree() and point.is_zero([fmpq_poly([0]), fmpq_poly([1])]):
         return "0"
     return digits_of_balls(lambda prec: point.balls(prec)[1].real, n, what=f"{n} digits of a solution's y")
 

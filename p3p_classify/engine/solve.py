@@ -24,7 +24,7 @@ from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, pr
 from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
-from p3p_classify.exact.rationals import to_rationals
+from p3p_classify.exact.rationals import rational_sqrt, to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
 from p3p_classify.table.polynomials import XY as _XY, condition_value, es_polynomials
@@ -208,14 +208,14 @@ class _QuadraticFibre:
         phi = self.phi
         if self._double is not None:
             return [Point(x, phi, y_of_x=self._double, sets=sets)]
-        if self._psi_factors is None:
-            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
-            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
-        c1, c2, disc = self.c1, self.c2, self.disc
         if phi.degree() == 1:
             got = self._rational_x(x, sets)
             if got is not None:
                 return got
+        if self._psi_factors is None:
+            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
+            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
+        c1, c2, disc = self.c1, self.c2, self.disc
 
         def candidate(sign):
             def enclosure(prec):
@@ -230,18 +230,20 @@ class _QuadraticFibre:
                 for sign in (1, -1)]
 
     def _rational_x(self, x, sets) -> list[Point] | None:
-        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational: y = h(x)
-        with h constant.  Otherwise psi's two roots, told apart exactly: the +sqrt(disc) candidate is the larger
-        real root when c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign
-        of c2 (read off an isolating ball; None where the ball does not show it)."""
+        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational (the
+        discriminant, nonzero here, a rational square): y = h(x) with h constant.  Otherwise psi is irreducible
+        over Q and its two roots are told apart exactly: the +sqrt(disc) candidate is the larger real root when
+        c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign of c2 (read off
+        an isolating ball; None where the ball does not show it)."""
         c2, c1, phi = self.c2[0], self.c1[0], self.phi
-        factors = self._psi_factors
-        if len(factors) == 2:
-            ys = [fmpq(-f[0], f[1]) for f in factors]
-            ys.sort(key=lambda v: -(2 * c2 * v + c1))       # 2 c2 y + c1 = +-sqrt(disc): the + one first
-            return [Point(x, phi, y_of_x=fmpq_poly([v]), sets=sets) for v in ys]
-        low, high = roots_of_irreducible(factors[0])
-        if self.disc[0] > 0:                                 # real: ascending from the isolation
+        disc = self.disc[0]
+        root = rational_sqrt(disc)
+        if root is not None:            # 2 c2 y + c1 = +-sqrt(disc): the + one first
+            return [Point(x, phi, y_of_x=fmpq_poly([(s - c1) / (2 * c2)]), sets=sets) for s in (root, -root)]
+        psi = primitive(fmpq_poly([self.c0[0], c1, c2]))
+        self._psi_factors = [psi]
+        low, high = roots_of_irreducible(psi)
+        if disc > 0:                                         # real: ascending from the isolation
             plus, minus = (high, low) if c2 > 0 else (low, high)
         else:
             up = [z for z in (low, high) if z.current_ball().imag > 0]

@@ -124,12 +124,21 @@ def precision_cap(bits: int | None):
         set_precision_cap(old)
 
 
-@contextmanager
-def precision(bits: int):
-    """Temporarily set flint's working precision (flint keeps it globally)."""
-    old = ctx.prec
-    ctx.prec = bits
-    try:
-        yield
-    finally:
-        ctx.prec = old
+class precision:  # noqa: N801  (used as a function: ``with precision(bits):``)
+    """Temporarily set flint's working precision (flint keeps it globally): ``with precision(bits): ...``.
+
+    (A small class rather than a generator-based context manager: entered on every ball computation,
+    and about 0.6 us cheaper a use.)
+    """
+
+    __slots__ = ("bits", "old")
+
+    def __init__(self, bits: int):
+        self.bits = bits
+
+    def __enter__(self):
+        self.old = ctx.prec
+        ctx.prec = self.bits
+
+    def __exit__(self, *exc):
+        ctx.prec = self.old

@@ -33,7 +33,7 @@ from flint import fmpq, fmpz
 
 from p3p_classify.errors import InputError
 
-__all__ = ["InputError", "to_rational", "to_rationals"]
+__all__ = ["InputError", "to_rational", "to_rationals", "rational_sqrt"]
 
 
 _FRACTION = re.compile(r"([+-]?[0-9]+)\s*/\s*([+-]?[0-9]+)", re.ASCII)
@@ -187,3 +187,19 @@ def to_rationals(values, names) -> tuple[fmpq, ...]:
 def json_number_to_rational(token: str) -> fmpq:
     """Read a JSON number exactly as its decimal text (so 0.1 is 1/10)."""
     return _from_text(token, "")
+
+
+def rational_sqrt(value: fmpq):
+    """The exact rational square root of ``value`` >= 0, or None if it is not a rational square.
+
+    >>> rational_sqrt(fmpq(9, 4)), rational_sqrt(fmpq(2))
+    (3/2, None)
+    """
+    if type(value) is not fmpq:
+        value = fmpq(value)
+    if value < 0:
+        return None
+    num, den = value.p, value.q
+    if num.is_square() and den.is_square():
+        return fmpq(num.isqrt(), den.isqrt())
+    return None

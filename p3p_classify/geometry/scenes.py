@@ -35,7 +35,7 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.errors import GeometryError, InputError
-from p3p_classify.exact.rationals import MAX_DIGITS, to_rational
+from p3p_classify.exact.rationals import MAX_DIGITS, rational_sqrt, to_rational
 from p3p_classify.table.polynomials import condition_value, full_polynomial
 from p3p_classify.table.formulas import side_parameters
 
@@ -45,22 +45,6 @@ __all__ = ["GeometryError", "Scene", "scene", "rational_sqrt", "unit_from_stereo
 DEFAULT_ANGLE_TOL = fmpq(1, 10**30)   # radians, for rationalised bearings
 NAMES = "ABCD"
 _PAIRS = ((1, 2), (0, 2), (0, 1))       # the bearings of p, q, r: 2 cos BOC, 2 cos AOC, 2 cos AOB
-
-
-def rational_sqrt(value: fmpq):
-    """The exact rational square root of ``value`` >= 0, or None if it is not a rational square.
-
-    >>> rational_sqrt(fmpq(9, 4)), rational_sqrt(fmpq(2))
-    (3/2, None)
-    """
-    if type(value) is not fmpq:
-        value = fmpq(value)
-    if value < 0:
-        return None
-    num, den = value.p, value.q
-    if num.is_square() and den.is_square():
-        return fmpq(num.isqrt(), den.isqrt())
-    return None
 
 
 def unit_from_stereo(s: fmpq, t: fmpq, pole: int = -1):
