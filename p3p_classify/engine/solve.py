@@ -69,6 +69,7 @@ class SolveResult:
         self.route = route
         self.verification = None            # the report of solve(..., verify="msolve")
         self._solutions = None
+        self._real_found = None             # the real ones among _points, once found
         self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
@@ -81,7 +82,7 @@ class SolveResult:
 
     @points.setter
     def points(self, value):
-        self._points, self._real, self._solutions = list(value), None, None
+        self._points, self._real, self._solutions, self._real_found = list(value), None, None, None
 
     @property
     def components(self):
@@ -110,7 +111,10 @@ class SolveResult:
         """The real isolated solutions."""
         if self._real is not None:
             return list(self._real)
-        return [pt for pt in self.points if pt.is_real]
+        found = self._real_found
+        if found is None:
+            found = self._real_found = [pt for pt in self.points if pt.is_real]
+        return list(found)
 
     @property
     def n_real(self) -> int:

@@ -17,6 +17,7 @@ through their compiled fmpq coefficient function.
 """
 from __future__ import annotations
 
+import re
 from math import lcm as _lcm
 from operator import itemgetter
 
@@ -33,22 +34,69 @@ COMPILED_UP_TO = 50
 _VARS = ("P", "Q", "R", "A", "B", "d")
 
 
-def _horner(terms: dict, var: int = 0) -> str:
-    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme."""
-    if var == len(_VARS) or all(not any(e[var:]) for e in terms):
-        return str(sum(terms.values()))
-    groups: dict = {}
-    for e, c in terms.items():
-        groups.setdefault(e[var], {})[e] = c
-    ks = sorted(groups, reverse=True)
-    v = _VARS[var]
+def _horner(terms: dict) -> str:
+    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme in the
+    order of variables (chosen per sub-sum) that needs the fewest products and sums; a power V^k (k >= 2) is
+    written as the name ``Vk`` (computed once by :func:`_power_lines`), factors 1 and -1 are left out."""
+    return _cheapest(frozenset(terms.items()), tuple(range(len(_VARS))), {})[1]
 
-    def power(k):
-        return v if k == 1 else f"{v}**{k}"
-    acc = _horner(groups[ks[0]], var + 1)
-    for prev, k in zip(ks, ks[1:]):
-        acc = f"({acc})*{power(prev - k)} + {_horner(groups[k], var + 1)}"
-    return f"({acc})*{power(ks[-1])}" if ks[-1] else acc
+
+def _cheapest(items: frozenset, remaining: tuple, memo: dict) -> tuple[int, str]:
+    """(operations, code) of the cheapest Horner scheme of the sum ``items`` in the variables ``remaining``."""
+    key = (items, remaining)
+    got = memo.get(key)
+    if got is not None:
+        return got
+    live = [k for k in remaining if any(e[k] for e, _ in items)]
+    if not live:
+        got = memo[key] = (0, str(sum(c for _, c in items)))
+        return got
+    best = None
+    for var in live:
+        groups: dict = {}
+        for e, c in items:
+            groups.setdefault(e[var], []).append((e, c))
+        ks = sorted(groups, reverse=True)
+        rest = tuple(k for k in remaining if k != var)
+        v = _VARS[var]
+        cost, acc = _cheapest(frozenset(groups[ks[0]]), rest, memo)
+        for prev, k in zip(ks, ks[1:]):
+            c, code = _cheapest(frozenset(groups[k]), rest, memo)
+            acc, extra = _times(acc, v, prev - k)
+            acc = f"{acc} + {code}"
+            cost += c + extra + 1
+        acc, extra = _times(acc, v, ks[-1])
+        cost += extra
+        if best is None or cost < best[0]:
+            best = (cost, acc)
+    memo[key] = best
+    return best
+
+
+def _times(code: str, v: str, k: int) -> tuple[str, int]:
+    """(code for ``code`` * v^k, the products it adds): none for k = 0 or a factor 1 or -1."""
+    if k == 0:
+        return code, 0
+    pw = v if k == 1 else f"{v}{k}"
+    if code == "1":
+        return pw, 0
+    if code == "-1":
+        return f"-{pw}", 0
+    return f"({code})*{pw}", 1
+
+
+_POWER = re.compile(r"\b([PQRABd])(\d+)\b")
+
+
+def _power_lines(code: str) -> list[str]:
+    """The statements computing the powers V2 .. Vk that :func:`_horner` named in ``code`` (one product each)."""
+    powers: dict = {}
+    for v, k in _POWER.findall(code):
+        powers[v] = max(powers.get(v, 0), int(k))
+    lines = []
+    for v, top in powers.items():
+        lines.extend(f"{v}{k} = {v if k == 2 else f'{v}{k - 1}'}*{v}" for k in range(2, top + 1))
+    return lines
 
 
 def integer_rows(name: str, zero: tuple = ()):
@@ -72,9 +120,12 @@ def integer_rows(name: str, zero: tuple = ()):
             entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
         codes.append("(" + "".join(e + ", " for e in entries) + ")")
         degrees.append(D)
-    source = f"lambda {', '.join(_VARS)}: ({''.join(c + ', ' for c in codes)})"
-    f = eval(compile(source, f"<integer rows of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
-    return f, tuple(degrees)
+    value = "".join(c + ", " for c in codes)
+    body = "".join(f"    {line}\n" for line in _power_lines(value))
+    source = f"def rows({', '.join(_VARS)}):\n{body}    return ({value})\n"
+    namespace: dict = {"__builtins__": {}}
+    exec(compile(source, f"<integer rows of {name}>", "exec"), namespace)  # noqa: S102 - our own code
+    return namespace["rows"], tuple(degrees)
 
 
 _LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: the last point's, reused (one
