@@ -97,7 +97,10 @@ def _from_resultant(params, points, which, factors=None) -> list:
     if factors is not None:
         if sum(f.degree() * m for f, m in factors) == len(points):
             return _all_simple(which)
-        sqf = [(fmpq_poly(f), m) for f, m in factors]
+
+        def exponent(phi):      # irreducible, primitive, positive leading coefficient, as phi: phi's own factor
+            num = phi.numer()
+            return next((m for f, m in factors if f == num), None)
     else:
         if K1[2] == 0:
             K1, K2 = K2, K1
@@ -107,6 +110,9 @@ def _from_resultant(params, points, which, factors=None) -> list:
         if rho.degree() == len(points):
             return _all_simple(which)
         _, sqf = rho.factor_squarefree()
+
+        def exponent(phi):
+            return next((k for f, k in sqf if f % phi == 0), None)
     phis = [pt.phi for pt in points]
     seen: list = []             # (phi, m, k) per distinct phi (solutions above conjugate x share them)
     left = []
@@ -116,7 +122,7 @@ def _from_resultant(params, points, which, factors=None) -> list:
             if known == phi:
                 break
         else:
-            m = next((k for f, k in sqf if f % phi == 0), None)
+            m = exponent(phi)
             k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
             seen.append((phi, m, k))
         if m is None:           # no solution (a wrong table row); left to the general route, as before

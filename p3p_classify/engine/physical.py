@@ -78,7 +78,7 @@ def is_physical(pt, r) -> bool:
     if x is not None:
         if pt.y_of_x is not None:                   # a rational solution: the values themselves
             y = pt.y_of_x(x)
-            return physical_verdict(v > 0 for v in (x, y, v_value(x, y, fmpq(r))))
+            return physical_verdict((x > 0, y > 0, v_value(x, y, fmpq(r)) > 0))
         if x <= 0:                                  # x rational and not positive: no balls needed
             return False
     xb, yb = pt.balls(BASE_PREC)                   # balls first (rigorous), exact signs where they do not decide

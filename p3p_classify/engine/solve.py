@@ -195,7 +195,7 @@ class _QuadraticFibre:
         self._double = None
         self._psi_factors = None
         if x0 is not None:          # phi = x - x0 up to a constant: the remainders are the values at x0
-            v0, v1, v2 = (c(x0) for c in coeffs)
+            v0, v1, v2 = coeffs[0](x0), coeffs[1](x0), coeffs[2](x0)
             self.c0, self.c1, self.c2 = fmpq_poly([v0]), fmpq_poly([v1]), fmpq_poly([v2])
             disc = v1 * v1 - 4 * v2 * v0
             self.disc = fmpq_poly([disc])
@@ -336,10 +336,10 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
                 h = fmpq_poly([-g[0](x0) / init])
             else:
                 h = (-g[0] * inverse_mod(init, phi)) % phi
-            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
+            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor, x0))
         else:
             quadratic = _QuadraticFibre(phi, g, x0)
-            for x in roots_of_irreducible(factor):
+            for x in roots_of_irreducible(factor, x0):
                 points.extend(quadratic.roots(x, [ts.name]))
     return points, curve
 
@@ -364,8 +364,13 @@ def _cheaper_y(ts: TriangularSet, params, values, factors) -> list[Point] | None
         return None
     points = []
     for (factor, _), phi, c in zip(factors, phis, inits):
-        y = (-h[0] * inverse_mod(c, phi)) % phi
-        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor))
+        x0 = None
+        if phi.degree() == 1:               # x rational: y = -h0(x) / h1(x), a constant (c is h1 mod phi)
+            x0 = -phi[0] / phi[1]
+            y = fmpq_poly([-h[0](x0) / c[0]])
+        else:
+            y = (-h[0] * inverse_mod(c, phi)) % phi
+        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor, x0))
     return points
 
 

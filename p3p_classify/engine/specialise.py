@@ -176,7 +176,7 @@ def _specialiser(name: str):
             start += w
 
         def at(params):
-            vals = f(*params)
+            vals = coefficients_at(name, params)
             return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
         return at
     compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
@@ -319,7 +319,7 @@ def conic_at(name: str, params) -> tuple:
     A x^2 + B x y + C y^2 + D x + E y + F (its compiled coefficient function; no polynomials built)."""
     got = _CONICS.get(name)
     if got is None:
-        f, widths = coefficient_function(name)
+        _, widths = coefficient_function(name)
         if any(w > 3 - j for j, w in enumerate(widths)) or len(widths) > 3:
             raise ValueError(f"{name} is not a conic")
         start = [sum(widths[:j]) for j in range(len(widths))]
@@ -328,9 +328,29 @@ def conic_at(name: str, params) -> tuple:
             return start[j] + i if j < len(widths) and i < widths[j] else None
         where = [index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))]
         pad = sum(widths)       # a missing coefficient reads the 0 appended after the values
-        got = _CONICS[name] = (f, itemgetter(*(pad if k is None else k for k in where)))
-    f, pick = got
-    return pick(f(*params) + (0,))
+        got = _CONICS[name] = itemgetter(*(pad if k is None else k for k in where))
+    return got(coefficients_at(name, params) + (0,))
+
+
+_LAST_VALUES: dict = {}     # name -> (params, the values of its coefficient function there): the last point's
+
+
+def coefficients_at(name: str, params) -> tuple:
+    """The values of the named polynomial's compiled coefficient function
+    (:func:`~p3p_classify.table.polynomials.coefficient_function`) at ``params``; the last point's are reused
+    (p1 and p2 are read as rows and as conics at one point).  One reference per name, read and replaced at once."""
+    last = _LAST_VALUES.get(name)
+    if last is not None and last[0] is params:
+        return last[1]
+    got = _FUNCTIONS.get(name)
+    if got is None:
+        got = _FUNCTIONS[name] = coefficient_function(name)[0]
+    vals = got(*params)
+    _LAST_VALUES[name] = (params, vals)
+    return vals
+
+
+_FUNCTIONS: dict = {}
 
 
 _RESULTANT: dict = {}

@@ -75,13 +75,16 @@ class AlgebraicNumber:
 
     __slots__ = ("_poly", "_ball", "_isolating", "_prec", "is_real", "_rational")
 
-    def __init__(self, poly: fmpz_poly, ball: acb, prec: int):
+    def __init__(self, poly: fmpz_poly, ball: acb, prec: int, rational=None):
         self._poly = poly
         self._ball = ball                # the tightest enclosure so far (it isolates the root too)
-        self.is_real = ball.imag.is_exact() and ball.imag == 0
+        if rational is None:
+            self.is_real = ball.imag.is_exact() and ball.imag == 0
+            self._rational = fmpq(-poly[0], poly[1]) if poly.degree() == 1 else None
+        else:                            # ``rational``: the root of the linear poly, at hand
+            self.is_real, self._rational = True, rational
         self._isolating = ball.real if self.is_real else None   # the first isolating interval, kept wide
         self._prec = prec
-        self._rational = fmpq(-poly[0], poly[1]) if poly.degree() == 1 else None
 
     @property
     def poly(self) -> fmpz_poly:
@@ -251,13 +254,14 @@ def roots_of(poly) -> list[AlgebraicNumber]:
     return real + [z for z in out if not z.is_real]
 
 
-def roots_of_irreducible(f: fmpz_poly) -> list[AlgebraicNumber]:
+def roots_of_irreducible(f: fmpz_poly, value=None) -> list[AlgebraicNumber]:
     """:func:`roots_of` for a factor from :func:`factor_over_q` (irreducible, primitive, positive
     leading coefficient), without factorising it again: real roots first, ascending (the order of
-    :func:`~p3p_classify.exact.isolation.isolate`).  A rational root gets its exact value as its ball."""
+    :func:`~p3p_classify.exact.isolation.isolate`).  A rational root gets its exact value as its ball
+    (``value``: that root of a linear f, when at hand)."""
     if f.degree() == 1:
-        v = fmpq(-f[0], f[1])
-        return [AlgebraicNumber(f, acb(v), BASE_PREC)]
+        v = fmpq(-f[0], f[1]) if value is None else value
+        return [AlgebraicNumber(f, acb(v), BASE_PREC, v)]
     return _isolated_roots(f)
 
 
@@ -296,11 +300,11 @@ def image(h: fmpq_poly, base: AlgebraicNumber) -> AlgebraicNumber:
     """
     if base.rational is not None:
         v = h(base.rational)
-        return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC)
+        return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC, v)
     h = h % fmpq_poly(base.poly)
     if h.degree() <= 0:
         v = h[0] if h.degree() == 0 else fmpq(0)
-        return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC)
+        return AlgebraicNumber(primitive(fmpq_poly([-v, 1])), acb(v), BASE_PREC, v)
     c = _ux_ctx()
     phi = _poly_in(c, 0, fmpq_poly(base.poly))
     X = c.gens()[1]
