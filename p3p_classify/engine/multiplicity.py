@@ -8,7 +8,8 @@
   I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
   A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
   Since deg rho = the sum of I_P, each >= 1, rho of degree the number of distinct solutions makes every
-  solution simple: then rho is not factorised at all.
+  solution simple: then rho is not factorised at all (nor computed: its degree is read off the classifier's
+  exact values of R's named coefficients).
 * The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
   (at a rational solution, its exact value).  When every solution is rational this test comes first
   and the resultant only serves the singular ones.
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.engine.specialise import conic_at, es_in_y
+from p3p_classify.engine.specialise import conic_at, es_in_y, is_es_resultant, named_coefficients
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
 from p3p_classify.exact.bivariate import in_y
@@ -87,10 +88,34 @@ def _rows(conic) -> list[fmpq_poly]:
     return [fmpq_poly([F, D, A]), fmpq_poly([E, B]), fmpq_poly([C])]
 
 
-def _from_resultant(params, points, which, factors=None) -> list:
+_RESULTANT_ROW: list = []      # [the named coefficients of the table's Res_y(p1, p2), constant first, or None]
+
+
+def _resultant_degree(values):
+    """deg Res_y(p1, p2) at the point (-1 for 0), read off the classifier's exact values of the named coefficients
+    of the table polynomial that is Res_y(p1, p2) (R: a4 + a3 x + ... + a0 x^4); None without such a polynomial.
+    Where p1 or p2 keeps a nonzero constant y^2 coefficient it specialises to a nonzero constant times the
+    resultant of the specialised p1, p2 (:func:`~p3p_classify.engine.specialise.is_es_resultant`), so the
+    degrees agree."""
+    if not _RESULTANT_ROW:
+        from p3p_classify.table.decomposition import POLYNOMIALS
+        rows = ((named_coefficients(n), n) for n in POLYNOMIALS)
+        _RESULTANT_ROW.append(next((named[0][1] for named, n in rows if named is not None and len(named) == 1
+                                    and is_es_resultant(n)), None))
+    row = _RESULTANT_ROW[0]
+    if row is None:
+        return None
+    for i in range(len(row) - 1, -1, -1):
+        if row[i] is not None and values.integer(row[i]) != 0:
+            return i
+    return -1
+
+
+def _from_resultant(params, points, which, factors=None, values=None) -> list:
     """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
     docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
-    factors with their multiplicities when already at hand (a set's f that is the resultant)."""
+    factors with their multiplicities when already at hand (a set's f that is the resultant); ``values``: the
+    classifier's exact condition values (the resultant's degree is read from them)."""
     K1, K2 = conic_at("p1", params), conic_at("p2", params)
     if K1[2] == 0 and K2[2] == 0:
         return list(which)          # neither has a nonzero constant y^2 coefficient
@@ -104,7 +129,10 @@ def _from_resultant(params, points, which, factors=None) -> list:
     else:
         if K1[2] == 0:
             K1, K2 = K2, K1
-        if len(points) >= 3 and _high_degree(K1, K2) == len(points):
+        degree = _resultant_degree(values) if values is not None else None
+        if degree is None and len(points) >= 3:
+            degree = _high_degree(K1, K2)
+        if degree == len(points):
             return _all_simple(which)
         rho = resultant_y(_rows(K1), _rows(K2))
         if rho.degree() == len(points):
@@ -164,14 +192,15 @@ def _sheared(P, t):
     return P.compose(u + t * y, y, ctx=_UY)
 
 
-def intersection_multiplicities(params, points, resultant_factors=None) -> None:
+def intersection_multiplicities(params, points, resultant_factors=None, values=None) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
 
     All solutions rational and the resultant not at hand: det J at each, exactly, and the resultant for the
     singular ones; otherwise the resultant first (one factorisation, or none when its factors are at hand,
     decides most), det J for what it leaves.  Then the shears.
     ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
-    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them).
+    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them);
+    ``values``: the classifier's exact condition values at ``params``, if at hand.
     """
     if not points:
         return
@@ -186,9 +215,9 @@ def intersection_multiplicities(params, points, resultant_factors=None) -> None:
                 singular.append(pt)
         if not singular:
             return
-        left = _from_resultant(params, points, singular, resultant_factors)
+        left = _from_resultant(params, points, singular, resultant_factors, values)
     else:
-        left = _from_resultant(params, points, points, resultant_factors)
+        left = _from_resultant(params, points, points, resultant_factors, values)
         if left:
             J = jacobian(*es_in_y(params))
             simple = [not pt.vanishes(J) for pt in left]

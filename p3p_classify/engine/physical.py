@@ -76,14 +76,18 @@ def is_physical(pt, r) -> bool:
         return False
     x = pt.x.rational
     if x is not None:
-        if pt.y_of_x is not None:                   # a rational solution: the values themselves
-            y = pt.y_of_x(x)
-            return physical_verdict((x > 0, y > 0, v_value(x, y, fmpq(r)) > 0))
+        h = pt.y_of_x
+        if h is not None:                           # a rational solution: the values themselves (v only
+            y = h(x)                                # matters once x, y > 0, as in ball_physical)
+            return physical_verdict((x > 0, y > 0, v_value(x, y, fmpq(r)) > 0 if x > 0 and y > 0 else None))
         if x <= 0:                                  # x rational and not positive: no balls needed
             return False
-    xb, yb = pt.balls(BASE_PREC)                   # balls first (rigorous), exact signs where they do not decide
-    with precision(BASE_PREC):
-        known = ball_physical(xb.real, yb.real, arb(r))
+        with precision(BASE_PREC):                 # x exact, y's ball (rigorous) first
+            known = ball_physical(arb(x), pt.y.ball(BASE_PREC).real, arb(r))
+    else:
+        xb, yb = pt.balls(BASE_PREC)               # balls first (rigorous), exact signs where they do not decide
+        with precision(BASE_PREC):
+            known = ball_physical(xb.real, yb.real, arb(r))
     if known is not None:
         return known
     signs = (lambda: pt.x.sign(), lambda: pt.sign([fmpq_poly([0]), fmpq_poly([1])]), lambda: pt.sign(v_in_y(r)))

@@ -500,7 +500,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
-        intersection_multiplicities(params, result.points, found.get("resultant"))
+        intersection_multiplicities(params, result.points, found.get("resultant"), values)
     return result
 
 
