@@ -84,3 +84,28 @@ def test_rational_x_on_a_quadratic_fibre_tells_the_two_y_apart_as_the_certified_
                     kind = "rational" if fast[0].y_of_x is not None else "real" if fast[0].y.is_real else "complex"
                     checked[kind] += 1
     assert all(checked.values()), checked
+
+
+def test_integer_rows_are_the_polynomials_values():
+    """The compiled Horner code of a large polynomial (some parameters known to be 0) gives d^D times its
+    coefficients at p = P/d, ...: checked against the fmpq coefficient function at random points."""
+    import random
+
+    from flint import fmpq
+
+    from p3p_classify.engine.specialise import integer_rows
+    from p3p_classify.table.polynomials import coefficient_function
+    rng = random.Random(5)
+    for name in ("R8", "Y1", "S", "TS3a"):
+        f_q, widths = coefficient_function(name)
+        for zero in ((), (4,), (0, 2)):
+            f, degrees = integer_rows(name, zero)
+            for _ in range(5):
+                d = rng.randint(1, 10 ** 6)
+                ints = [0 if k in zero else rng.randint(-10 ** 9, 10 ** 9) for k in range(5)]
+                want = f_q(*(fmpq(v, d) for v in ints))
+                got, start = f(*ints, d), 0
+                for j, w in enumerate(widths):
+                    row = list(got[j]) + [0] * (w - len(got[j]))
+                    assert [fmpq(v, d ** degrees[j]) for v in row[:w]] == list(want[start:start + w]), (name, zero)
+                    start += w
