@@ -111,29 +111,32 @@ def _resultant_degree(values):
     return -1
 
 
-def _from_resultant(params, points, which, factors=None, values=None) -> list:
-    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
-    docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
-    factors with their multiplicities when already at hand (a set's f that is the resultant); ``values``: the
-    classifier's exact condition values (the resultant's degree is read from them)."""
-    K1, K2 = conic_at("p1", params), conic_at("p2", params)
-    if K1[2] == 0 and K2[2] == 0:
-        return list(which)          # neither has a nonzero constant y^2 coefficient
+def _resultant_has_degree(n: int, K1, K2, factors, values) -> bool:
+    """Is deg Res_y(p1, p2) = n, the number of distinct solutions (then every one is simple, :func:`_all_simple`)?
+    Read from what is at hand: its factors, the classifier's values (:func:`_resultant_degree`), or for n >= 3 its
+    two top coefficients (:func:`_high_degree`); False where none tells.  ``K1``, ``K2``: the conics of p1, p2,
+    one with a nonzero constant y^2 coefficient (the unsheared resultant)."""
     if factors is not None:
-        if sum(f.degree() * m for f, m in factors) == len(points):
-            return _all_simple(which)
+        return sum(f.degree() * m for f, m in factors) == n
+    degree = _resultant_degree(values) if values is not None else None
+    if degree is None and n >= 3:
+        degree = _high_degree(K1, K2) if K1[2] != 0 else _high_degree(K2, K1)
+    return degree == n
 
+
+def _from_resultant(points, which, K1, K2, factors=None) -> list:
+    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
+    docstring; ``points``: every solution; ``K1``, ``K2``: the conics of p1, p2, one with a nonzero constant
+    y^2 coefficient; its degree already tested, :func:`_resultant_has_degree`); the others back.  ``factors``:
+    Res_y(p1, p2)'s irreducible factors with their multiplicities when already at hand (a set's f that is the
+    resultant)."""
+    if factors is not None:
         def exponent(phi):      # irreducible, primitive, positive leading coefficient, as phi: phi's own factor
             num = phi.numer()
             return next((m for f, m in factors if f == num), None)
     else:
         if K1[2] == 0:
             K1, K2 = K2, K1
-        degree = _resultant_degree(values) if values is not None else None
-        if degree is None and len(points) >= 3:
-            degree = _high_degree(K1, K2)
-        if degree == len(points):
-            return _all_simple(which)
         rho = resultant_y(_rows(K1), _rows(K2))
         if rho.degree() == len(points):
             return _all_simple(which)
@@ -195,8 +198,10 @@ def _sheared(P, t):
 def intersection_multiplicities(params, points, resultant_factors=None, values=None) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
 
-    All solutions rational and the resultant not at hand: det J at each, exactly, and the resultant for the
-    singular ones; otherwise the resultant first (one factorisation, or none when its factors are at hand,
+    First the unsheared resultant's degree, where it is at hand without any polynomial arithmetic (its factors,
+    the classifier's values, its top coefficients): equal to the number of solutions, every one is simple.
+    Otherwise, all solutions rational and the resultant not at hand: det J at each, exactly, and the resultant
+    for the singular ones; else the resultant first (one factorisation, or none when its factors are at hand,
     decides most), det J for what it leaves.  Then the shears.
     ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
     if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them);
@@ -204,20 +209,24 @@ def intersection_multiplicities(params, points, resultant_factors=None, values=N
     """
     if not points:
         return
+    K1, K2 = conic_at("p1", params), conic_at("p2", params)
+    unsheared = K1[2] != 0 or K2[2] != 0        # p1 or p2 keeps a nonzero constant y^2 coefficient
+    if unsheared and _resultant_has_degree(len(points), K1, K2, resultant_factors, values):
+        _all_simple(points)
+        return
     # the resultant's factors at hand (a set's f): it decides first, without any factorisation
     rational = [_rational(pt) for pt in points] if resultant_factors is None else None
     if rational is not None and None not in rational:
         singular = []
-        conics = conic_at("p1", params), conic_at("p2", params)
         for pt, (x, y) in zip(points, rational):
             pt.multiplicity = 1
-            if _jacobian_at(conics, x, y) == 0:
+            if _jacobian_at((K1, K2), x, y) == 0:
                 singular.append(pt)
         if not singular:
             return
-        left = _from_resultant(params, points, singular, resultant_factors, values)
+        left = _from_resultant(points, singular, K1, K2, resultant_factors) if unsheared else singular
     else:
-        left = _from_resultant(params, points, points, resultant_factors, values)
+        left = _from_resultant(points, points, K1, K2, resultant_factors) if unsheared else list(points)
         if left:
             J = jacobian(*es_in_y(params))
             simple = [not pt.vanishes(J) for pt in left]
