@@ -130,7 +130,10 @@ class SolveResult:
                 self._solutions = [pt for pt in self._real if pt.physical]
             else:
                 r = self.params[2]
-                self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, r)), key=_sort_key)
+                found = [pt for pt in self.real_solutions if is_physical(pt, r)]
+                if len(found) > 1:
+                    found.sort(key=_sort_key)
+                self._solutions = found
         return list(self._solutions)
 
     @property
