@@ -18,7 +18,8 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
+from p3p_classify.engine.specialise import (conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
+                                            univariate_at, univariate_multiple_at)
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
@@ -303,7 +304,7 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
-    f = univariate_at(fx, params, values)
+    f = univariate_multiple_at(fx, params, values)          # (only its roots and factors matter)
     if f == 0:
         return [], True
     if f.degree() <= 0:
@@ -439,10 +440,10 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         return None
     fname, m = _LINE_ROOTS[name]
     if m is None:
-        f = univariate_at(fname, params, values)
+        f = univariate_multiple_at(fname, params, values)
         if f.degree() != 1:
             return None
-        m = f[0] / f[1]
+        m = fmpq(f[0]) / fmpq(f[1])
     lines = []
     for name in ("p1", "p2"):
         A, B, C, D, E, F = conic_at(name, params)

@@ -21,12 +21,13 @@ import re
 from math import lcm as _lcm
 from operator import itemgetter
 
-from flint import fmpq_poly
+from flint import fmpq_poly, fmpz_poly
 
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "is_es_resultant", "es_in_y", "es_mpolys", "as_mpoly",
-           "equivalent_y_equation", "integer_rows", "parameter_integers"]
+__all__ = ["in_y_at", "univariate_at", "univariate_multiple_at", "named_coefficients", "conic_at", "is_es_resultant",
+           "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation", "integer_rows", "parameter_integers",
+           "coefficients_at"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -175,18 +176,20 @@ def _specialiser(name: str):
             cuts.append((start, start + w))
             start += w
 
-        def at(params):
+        def at(params, exact=True):
             vals = coefficients_at(name, params)
             return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
         return at
     compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
 
-    def at(params):
+    def at(params, exact=True):
         den, ints, zero = parameter_integers(params)
         got = compiled_for.get(zero)
         if got is None:
             got = compiled_for[zero] = integer_rows(name, zero)
         f, degrees = got
+        if not exact:                   # each row times den^k > 0: the integers themselves
+            return [fmpz_poly(list(r)) for r in f(*ints, den)]
         return [fmpq_poly(list(r), den ** k) if r else fmpq_poly([0]) for r, k in zip(f(*ints, den), degrees)]
     return at
 
@@ -223,6 +226,12 @@ def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
     """The named table polynomial at ``params`` (a tuple of fmpq) as coefficients in Q[x] of y^0 .. y^d,
     d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``).  ``values``: the classifier's
     exact condition values at ``params``, if at hand (a polynomial of named coefficients is read from them)."""
+    return _rows_at(name, params, values, True)
+
+
+def _rows_at(name: str, params, values, exact: bool) -> list:
+    """:func:`in_y_at`; with ``exact`` False each row may come as a positive integer multiple (fmpz_poly: the
+    large polynomials' integer rows without their denominators den^k)."""
     named = named_coefficients(name) if values is not None else None
     if named is not None:
         zero = fmpq_poly([0])
@@ -231,7 +240,7 @@ def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
         at = _SPECIALISERS.get(name)
         if at is None:
             at = _SPECIALISERS[name] = _specialiser(name)
-        rows = at(params)
+        rows = at(params, exact)
     while len(rows) > 1 and rows[-1] == 0:
         rows.pop()
     return rows
@@ -240,7 +249,16 @@ def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
 def univariate_at(name: str, params, values=None) -> fmpq_poly:
     """The named table polynomial at ``params`` as a polynomial in x; ValueError if y still occurs
     (``values`` as in :func:`in_y_at`)."""
-    rows = in_y_at(name, params, values)
+    return _univariate(name, _rows_at(name, params, values, True))
+
+
+def univariate_multiple_at(name: str, params, values=None):
+    """:func:`univariate_at` up to a positive constant factor (fmpz_poly or fmpq_poly): the same degree, roots
+    and irreducible factors, cheaper for a large polynomial (its integer row, without the denominator)."""
+    return _univariate(name, _rows_at(name, params, values, False))
+
+
+def _univariate(name: str, rows: list):
     if len(rows) > 1:
         raise ValueError(f"{name} depends on y at this point")
     return rows[0]
