@@ -109,3 +109,27 @@ def test_integer_rows_are_the_polynomials_values():
                     row = list(got[j]) + [0] * (w - len(got[j]))
                     assert [fmpq(v, d ** degrees[j]) for v in row[:w]] == list(want[start:start + w]), (name, zero)
                     start += w
+
+
+def test_univariate_multiple_is_a_positive_multiple():
+    """univariate_multiple_at is univariate_at times a positive constant, on the strata's points."""
+    import random
+
+    from flint import fmpq_poly
+
+    from p3p_classify.engine.classify import classify_point
+    from p3p_classify.engine.specialise import univariate_at, univariate_multiple_at
+    from p3p_classify.research.strata import SAMPLERS
+    rng = random.Random(3)
+    for sample in SAMPLERS.values():
+        drawn = sample(rng)
+        params = drawn[0] if isinstance(drawn[0], tuple) else drawn
+        values = classify_point(params).values
+        for name in ("R", "R8", "S", "b0", "cubic", "xline", "TS3a"):
+            f = univariate_at(name, params, values)
+            g = fmpq_poly(univariate_multiple_at(name, params, values))
+            if f == 0:
+                assert g == 0
+                continue
+            ratio = g[g.degree()] / f[f.degree()]
+            assert ratio > 0 and g == f * ratio, (name, params)
