@@ -233,7 +233,9 @@ def _rows_at(name: str, params, values, exact: bool) -> list:
     """:func:`in_y_at`; with ``exact`` False each row may come as a positive integer multiple (fmpz_poly: the
     large polynomials' integer rows without their denominators den^k)."""
     named = named_coefficients(name) if values is not None else None
-    if named is not None:
+    if named is not None and not exact:
+        rows = _named_multiple(name, named, values)
+    elif named is not None:
         zero = fmpq_poly([0])
         rows = [values.polynomial(tuple(row)) if row else zero for _, row in named]
     else:
@@ -243,6 +245,28 @@ def _rows_at(name: str, params, values, exact: bool) -> list:
         rows = at(params, exact)
     while len(rows) > 1 and rows[-1] == 0:
         rows.pop()
+    return rows
+
+
+_NAMED_PLANS: dict = {}
+
+
+def _named_multiple(name: str, named, values) -> list[fmpz_poly]:
+    """The rows of a polynomial of named coefficients, each times den^D (D: the largest degree of its names in
+    :meth:`~p3p_classify.engine.classify.ConditionValues.integer`), as integer polynomials."""
+    plan = _NAMED_PLANS.get(name)
+    if plan is None:
+        plan = []
+        for _, row in named:
+            names = tuple(n for n in row if n is not None)
+            top = max((values.degree(n) for n in names), default=0)
+            plan.append((names, tuple(None if n is None else top - values.degree(n) for n in row)))
+        _NAMED_PLANS[name] = plan
+    den = values.den
+    rows = []
+    for names, shifts in plan:
+        ints = iter(values.pick(names) if len(names) > 1 else [values.integer(n) for n in names])
+        rows.append(fmpz_poly([0 if k is None else next(ints) * den ** k if k else next(ints) for k in shifts]))
     return rows
 
 
