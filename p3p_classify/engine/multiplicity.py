@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.engine.specialise import conic_at, es_in_y, is_es_resultant, named_coefficients
+from p3p_classify.engine.specialise import conic_at, is_es_resultant, named_coefficients
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
 from p3p_classify.exact.bivariate import in_y
@@ -49,8 +49,13 @@ def jacobian(F1, F2) -> list[fmpq_poly]:
     With F = A x^2 + B x y + C y^2 + D x + E y + const: F_x = 2A x + B y + D, F_y = B x + 2C y + E,
     and det J = F1_x F2_y - F1_y F2_x, expanded.
     """
-    A1, B1, C1, D1, E1 = _conic(F1)
-    A2, B2, C2, D2, E2 = _conic(F2)
+    return _jacobian_rows(_conic(F1), _conic(F2))
+
+
+def _jacobian_rows(K1, K2) -> list[fmpq_poly]:
+    """:func:`jacobian` from the conic coefficients (A, B, C, D, E, ...) of the two conics."""
+    A1, B1, C1, D1, E1 = K1[:5]
+    A2, B2, C2, D2, E2 = K2[:5]
     return [fmpq_poly([D1 * E2 - E1 * D2, 2 * (A1 * E2 - A2 * E1) + D1 * B2 - B1 * D2, 2 * (A1 * B2 - A2 * B1)]),
             fmpq_poly([B1 * E2 - E1 * B2 + 2 * (C2 * D1 - C1 * D2), 4 * (A1 * C2 - A2 * C1)]),
             fmpq_poly([2 * (B1 * C2 - B2 * C1)])]
@@ -228,7 +233,7 @@ def intersection_multiplicities(params, points, resultant_factors=None, values=N
     else:
         left = _from_resultant(points, points, K1, K2, resultant_factors) if unsheared else list(points)
         if left:
-            J = jacobian(*es_in_y(params))
+            J = _jacobian_rows(K1, K2)
             simple = [not pt.vanishes(J) for pt in left]
             for pt in left:
                 pt.multiplicity = 1
@@ -286,7 +291,7 @@ def isolated_multiplicities(params, points) -> None:
     """Set ``.multiplicity`` (= 1, verified by the Jacobian) on isolated solutions next to a curve."""
     if not points:
         return
-    J = jacobian(*es_in_y(params))
+    J = _jacobian_rows(conic_at("p1", params), conic_at("p2", params))
     for pt in points:
         if pt.vanishes(J):
             raise InternalError(f"singular isolated solution next to a curve at {params} (proved impossible)")

@@ -374,25 +374,23 @@ def conic_at(name: str, params) -> tuple:
     return got(coefficients_at(name, params) + (0,))
 
 
-_LAST_VALUES: dict = {}     # name -> (params, the values of its coefficient function there): the last point's
+_VALUES: dict = {}     # name -> [its coefficient function, (params, its values there): the last point's]
 
 
 def coefficients_at(name: str, params) -> tuple:
     """The values of the named polynomial's compiled coefficient function
     (:func:`~p3p_classify.table.polynomials.coefficient_function`) at ``params``; the last point's are reused
-    (p1 and p2 are read as rows and as conics at one point).  One reference per name, read and replaced at once."""
-    last = _LAST_VALUES.get(name)
-    if last is not None and last[0] is params:
-        return last[1]
-    got = _FUNCTIONS.get(name)
+    (p1 and p2 are read as rows and as conics at one point).  The pair (params, values) is one reference, read
+    and replaced at once."""
+    got = _VALUES.get(name)
     if got is None:
-        got = _FUNCTIONS[name] = coefficient_function(name)[0]
-    vals = got(*params)
-    _LAST_VALUES[name] = (params, vals)
+        got = _VALUES[name] = [coefficient_function(name)[0], (None, None)]
+    last = got[1]
+    if last[0] is params:
+        return last[1]
+    vals = got[0](*params)
+    got[1] = (params, vals)
     return vals
-
-
-_FUNCTIONS: dict = {}
 
 
 _RESULTANT: dict = {}
