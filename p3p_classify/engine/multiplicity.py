@@ -8,7 +8,8 @@
   I_P >= 1: k = 1 gives I_P = m, and k = m gives I_P = 1.  Exact: divisibility over Q, counts.
   A set whose f is Res_y(p1, p2) (R) hands over its factorisation, so nothing is factorised again.
   Since deg rho = the sum of I_P, each >= 1, rho of degree the number of distinct solutions makes every
-  solution simple: then rho is not factorised at all.
+  solution simple: then rho is not factorised at all (nor computed: its degree is read off the classifier's
+  exact values of R's named coefficients).
 * The Jacobian: a solution is simple (multiplicity 1) exactly when det J does not vanish there
   (at a rational solution, its exact value).  When every solution is rational this test comes first
   and the resultant only serves the singular ones.
@@ -21,7 +22,7 @@ from __future__ import annotations
 
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
-from p3p_classify.engine.specialise import conic_at, es_in_y
+from p3p_classify.engine.specialise import conic_at, is_es_resultant, named_coefficients
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.algebraic import eval_q
 from p3p_classify.exact.bivariate import in_y
@@ -48,8 +49,13 @@ def jacobian(F1, F2) -> list[fmpq_poly]:
     With F = A x^2 + B x y + C y^2 + D x + E y + const: F_x = 2A x + B y + D, F_y = B x + 2C y + E,
     and det J = F1_x F2_y - F1_y F2_x, expanded.
     """
-    A1, B1, C1, D1, E1 = _conic(F1)
-    A2, B2, C2, D2, E2 = _conic(F2)
+    return _jacobian_rows(_conic(F1), _conic(F2))
+
+
+def _jacobian_rows(K1, K2) -> list[fmpq_poly]:
+    """:func:`jacobian` from the conic coefficients (A, B, C, D, E, ...) of the two conics."""
+    A1, B1, C1, D1, E1 = K1[:5]
+    A2, B2, C2, D2, E2 = K2[:5]
     return [fmpq_poly([D1 * E2 - E1 * D2, 2 * (A1 * E2 - A2 * E1) + D1 * B2 - B1 * D2, 2 * (A1 * B2 - A2 * B1)]),
             fmpq_poly([B1 * E2 - E1 * B2 + 2 * (C2 * D1 - C1 * D2), 4 * (A1 * C2 - A2 * C1)]),
             fmpq_poly([2 * (B1 * C2 - B2 * C1)])]
@@ -87,26 +93,62 @@ def _rows(conic) -> list[fmpq_poly]:
     return [fmpq_poly([F, D, A]), fmpq_poly([E, B]), fmpq_poly([C])]
 
 
-def _from_resultant(params, points, which, factors=None) -> list:
-    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
-    docstring; ``points``: every solution); the others back.  ``factors``: Res_y(p1, p2)'s irreducible
-    factors with their multiplicities when already at hand (a set's f that is the resultant)."""
-    K1, K2 = conic_at("p1", params), conic_at("p2", params)
-    if K1[2] == 0 and K2[2] == 0:
-        return list(which)          # neither has a nonzero constant y^2 coefficient
+_RESULTANT_ROW: list = []      # [the named coefficients of the table's Res_y(p1, p2), constant first, or None]
+
+
+def _resultant_degree(values):
+    """deg Res_y(p1, p2) at the point (-1 for 0), read off the classifier's exact values of the named coefficients
+    of the table polynomial that is Res_y(p1, p2) (R: a4 + a3 x + ... + a0 x^4); None without such a polynomial.
+    Where p1 or p2 keeps a nonzero constant y^2 coefficient it specialises to a nonzero constant times the
+    resultant of the specialised p1, p2 (:func:`~p3p_classify.engine.specialise.is_es_resultant`), so the
+    degrees agree."""
+    if not _RESULTANT_ROW:
+        from p3p_classify.table.decomposition import POLYNOMIALS
+        rows = ((named_coefficients(n), n) for n in POLYNOMIALS)
+        _RESULTANT_ROW.append(next((named[0][1] for named, n in rows if named is not None and len(named) == 1
+                                    and is_es_resultant(n)), None))
+    row = _RESULTANT_ROW[0]
+    if row is None:
+        return None
+    for i in range(len(row) - 1, -1, -1):
+        if row[i] is not None and values.integer(row[i]) != 0:
+            return i
+    return -1
+
+
+def _resultant_has_degree(n: int, K1, K2, factors, values) -> bool:
+    """Is deg Res_y(p1, p2) = n, the number of distinct solutions (then every one is simple, :func:`_all_simple`)?
+    Read from what is at hand: its factors, the classifier's values (:func:`_resultant_degree`), or for n >= 3 its
+    two top coefficients (:func:`_high_degree`); False where none tells.  ``K1``, ``K2``: the conics of p1, p2,
+    one with a nonzero constant y^2 coefficient (the unsheared resultant)."""
     if factors is not None:
-        if sum(f.degree() * m for f, m in factors) == len(points):
-            return _all_simple(which)
-        sqf = [(fmpq_poly(f), m) for f, m in factors]
+        return sum(f.degree() * m for f, m in factors) == n
+    degree = _resultant_degree(values) if values is not None else None
+    if degree is None and n >= 3:
+        degree = _high_degree(K1, K2) if K1[2] != 0 else _high_degree(K2, K1)
+    return degree == n
+
+
+def _from_resultant(points, which, K1, K2, factors=None) -> list:
+    """Set the multiplicities of the points ``which`` that the unsheared resultant decides (module
+    docstring; ``points``: every solution; ``K1``, ``K2``: the conics of p1, p2, one with a nonzero constant
+    y^2 coefficient; its degree already tested, :func:`_resultant_has_degree`); the others back.  ``factors``:
+    Res_y(p1, p2)'s irreducible factors with their multiplicities when already at hand (a set's f that is the
+    resultant)."""
+    if factors is not None:
+        def exponent(phi):      # irreducible, primitive, positive leading coefficient, as phi: phi's own factor
+            num = phi.numer()
+            return next((m for f, m in factors if f == num), None)
     else:
         if K1[2] == 0:
             K1, K2 = K2, K1
-        if len(points) >= 3 and _high_degree(K1, K2) == len(points):
-            return _all_simple(which)
         rho = resultant_y(_rows(K1), _rows(K2))
         if rho.degree() == len(points):
             return _all_simple(which)
         _, sqf = rho.factor_squarefree()
+
+        def exponent(phi):
+            return next((k for f, k in sqf if f % phi == 0), None)
     phis = [pt.phi for pt in points]
     seen: list = []             # (phi, m, k) per distinct phi (solutions above conjugate x share them)
     left = []
@@ -116,7 +158,7 @@ def _from_resultant(params, points, which, factors=None) -> list:
             if known == phi:
                 break
         else:
-            m = next((k for f, k in sqf if f % phi == 0), None)
+            m = exponent(phi)
             k = sum(1 for other in phis if other == phi) // phi.degree()    # solutions above each root of phi
             seen.append((phi, m, k))
         if m is None:           # no solution (a wrong table row); left to the general route, as before
@@ -158,31 +200,40 @@ def _sheared(P, t):
     return P.compose(u + t * y, y, ctx=_UY)
 
 
-def intersection_multiplicities(params, points, resultant_factors=None) -> None:
+def intersection_multiplicities(params, points, resultant_factors=None, values=None) -> None:
     """Set ``.multiplicity`` on every point (the list must hold all distinct complex solutions).
 
-    All solutions rational: det J at each, exactly, and the resultant for the singular ones; otherwise
-    the resultant first (one factorisation decides most), det J for what it leaves.  Then the shears.
+    First the unsheared resultant's degree, where it is at hand without any polynomial arithmetic (its factors,
+    the classifier's values, its top coefficients): equal to the number of solutions, every one is simple.
+    Otherwise, all solutions rational and the resultant not at hand: det J at each, exactly, and the resultant
+    for the singular ones; else the resultant first (one factorisation, or none when its factors are at hand,
+    decides most), det J for what it leaves.  Then the shears.
     ``resultant_factors``: the irreducible factors of Res_y(p1, p2) at ``params`` with their multiplicities,
-    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them).
+    if known (``[(fmpz_poly, m), ...]``, as :func:`~p3p_classify.exact.algebraic.factor_over_q` gives them);
+    ``values``: the classifier's exact condition values at ``params``, if at hand.
     """
     if not points:
         return
-    rational = [_rational(pt) for pt in points]
-    if None not in rational:
+    K1, K2 = conic_at("p1", params), conic_at("p2", params)
+    unsheared = K1[2] != 0 or K2[2] != 0        # p1 or p2 keeps a nonzero constant y^2 coefficient
+    if unsheared and _resultant_has_degree(len(points), K1, K2, resultant_factors, values):
+        _all_simple(points)
+        return
+    # the resultant's factors at hand (a set's f): it decides first, without any factorisation
+    rational = [_rational(pt) for pt in points] if resultant_factors is None else None
+    if rational is not None and None not in rational:
         singular = []
-        conics = conic_at("p1", params), conic_at("p2", params)
         for pt, (x, y) in zip(points, rational):
             pt.multiplicity = 1
-            if _jacobian_at(conics, x, y) == 0:
+            if _jacobian_at((K1, K2), x, y) == 0:
                 singular.append(pt)
         if not singular:
             return
-        left = _from_resultant(params, points, singular, resultant_factors)
+        left = _from_resultant(points, singular, K1, K2, resultant_factors) if unsheared else singular
     else:
-        left = _from_resultant(params, points, points, resultant_factors)
+        left = _from_resultant(points, points, K1, K2, resultant_factors) if unsheared else list(points)
         if left:
-            J = jacobian(*es_in_y(params))
+            J = _jacobian_rows(K1, K2)
             simple = [not pt.vanishes(J) for pt in left]
             for pt in left:
                 pt.multiplicity = 1
@@ -240,7 +291,7 @@ def isolated_multiplicities(params, points) -> None:
     """Set ``.multiplicity`` (= 1, verified by the Jacobian) on isolated solutions next to a curve."""
     if not points:
         return
-    J = jacobian(*es_in_y(params))
+    J = _jacobian_rows(conic_at("p1", params), conic_at("p2", params))
     for pt in points:
         if pt.vanishes(J):
             raise InternalError(f"singular isolated solution next to a curve at {params} (proved impossible)")

@@ -18,13 +18,14 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant, univariate_at
+from p3p_classify.engine.specialise import (conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
+                                            univariate_at, univariate_multiple_at)
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
 from p3p_classify.exact.decimal import ball_to_decimal
 from p3p_classify.exact.precision import accuracy_bits, check_precision, next_precision, precision, working_precision
 from p3p_classify.exact.bivariate import in_y, inverse_mod
-from p3p_classify.exact.rationals import to_rationals
+from p3p_classify.exact.rationals import rational_sqrt, to_rationals
 from p3p_classify.table.decomposition import FREE, PARAMETERS, TriangularSet
 from p3p_classify.table.formulas import v_in_y, v_value
 from p3p_classify.table.polynomials import XY as _XY, condition_value, es_polynomials
@@ -69,6 +70,7 @@ class SolveResult:
         self.route = route
         self.verification = None            # the report of solve(..., verify="msolve")
         self._solutions = None
+        self._real_found = None             # the real ones among _points, once found
         self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
@@ -81,7 +83,7 @@ class SolveResult:
 
     @points.setter
     def points(self, value):
-        self._points, self._real, self._solutions = list(value), None, None
+        self._points, self._real, self._solutions, self._real_found = list(value), None, None, None
 
     @property
     def components(self):
@@ -110,7 +112,10 @@ class SolveResult:
         """The real isolated solutions."""
         if self._real is not None:
             return list(self._real)
-        return [pt for pt in self.points if pt.is_real]
+        found = self._real_found
+        if found is None:
+            found = self._real_found = [pt for pt in self.points if pt.is_real]
+        return list(found)
 
     @property
     def n_real(self) -> int:
@@ -126,7 +131,10 @@ class SolveResult:
                 self._solutions = [pt for pt in self._real if pt.physical]
             else:
                 r = self.params[2]
-                self._solutions = sorted((pt for pt in self.real_solutions if is_physical(pt, r)), key=_sort_key)
+                found = [pt for pt in self.real_solutions if is_physical(pt, r)]
+                if len(found) > 1:
+                    found.sort(key=_sort_key)
+                self._solutions = found
         return list(self._solutions)
 
     @property
@@ -191,7 +199,7 @@ class _QuadraticFibre:
         self._double = None
         self._psi_factors = None
         if x0 is not None:          # phi = x - x0 up to a constant: the remainders are the values at x0
-            v0, v1, v2 = (c(x0) for c in coeffs)
+            v0, v1, v2 = coeffs[0](x0), coeffs[1](x0), coeffs[2](x0)
             self.c0, self.c1, self.c2 = fmpq_poly([v0]), fmpq_poly([v1]), fmpq_poly([v2])
             disc = v1 * v1 - 4 * v2 * v0
             self.disc = fmpq_poly([disc])
@@ -208,14 +216,14 @@ class _QuadraticFibre:
         phi = self.phi
         if self._double is not None:
             return [Point(x, phi, y_of_x=self._double, sets=sets)]
-        if self._psi_factors is None:
-            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
-            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
-        c1, c2, disc = self.c1, self.c2, self.disc
         if phi.degree() == 1:
             got = self._rational_x(x, sets)
             if got is not None:
                 return got
+        if self._psi_factors is None:
+            # y is a root of psi(y) = Res_x(phi(x), c2 y^2 + c1 y + c0); pick each candidate's root, certified
+            self._psi_factors = [f for f, _ in factor_over_q(_resultant_x(phi, (self.c0, self.c1, self.c2)))]
+        c1, c2, disc = self.c1, self.c2, self.disc
 
         def candidate(sign):
             def enclosure(prec):
@@ -230,18 +238,20 @@ class _QuadraticFibre:
                 for sign in (1, -1)]
 
     def _rational_x(self, x, sets) -> list[Point] | None:
-        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational: y = h(x)
-        with h constant.  Otherwise psi's two roots, told apart exactly: the +sqrt(disc) candidate is the larger
-        real root when c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign
-        of c2 (read off an isolating ball; None where the ball does not show it)."""
+        """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational (the
+        discriminant, nonzero here, a rational square): y = h(x) with h constant.  Otherwise psi is irreducible
+        over Q and its two roots are told apart exactly: the +sqrt(disc) candidate is the larger real root when
+        c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign of c2 (read off
+        an isolating ball; None where the ball does not show it)."""
         c2, c1, phi = self.c2[0], self.c1[0], self.phi
-        factors = self._psi_factors
-        if len(factors) == 2:
-            ys = [fmpq(-f[0], f[1]) for f in factors]
-            ys.sort(key=lambda v: -(2 * c2 * v + c1))       # 2 c2 y + c1 = +-sqrt(disc): the + one first
-            return [Point(x, phi, y_of_x=fmpq_poly([v]), sets=sets) for v in ys]
-        low, high = roots_of_irreducible(factors[0])
-        if self.disc[0] > 0:                                 # real: ascending from the isolation
+        disc = self.disc[0]
+        root = rational_sqrt(disc)
+        if root is not None:            # 2 c2 y + c1 = +-sqrt(disc): the + one first
+            return [Point(x, phi, y_of_x=fmpq_poly([(s - c1) / (2 * c2)]), sets=sets) for s in (root, -root)]
+        psi = primitive(fmpq_poly([self.c0[0], c1, c2]))
+        self._psi_factors = [psi]
+        low, high = roots_of_irreducible(psi)
+        if disc > 0:                                         # real: ascending from the isolation
             plus, minus = (high, low) if c2 > 0 else (low, high)
         else:
             up = [z for z in (low, high) if z.current_ball().imag > 0]
@@ -294,7 +304,7 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     fx, gy = ts.chain
     if fx == FREE:
         return [], True
-    f = univariate_at(fx, params, values)
+    f = univariate_multiple_at(fx, params, values)          # (only its roots and factors matter)
     if f == 0:
         return [], True
     if f.degree() <= 0:
@@ -330,10 +340,10 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
                 h = fmpq_poly([-g[0](x0) / init])
             else:
                 h = (-g[0] * inverse_mod(init, phi)) % phi
-            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor))
+            points.extend(Point(x, phi, y_of_x=h, sets=[ts.name]) for x in roots_of_irreducible(factor, x0))
         else:
             quadratic = _QuadraticFibre(phi, g, x0)
-            for x in roots_of_irreducible(factor):
+            for x in roots_of_irreducible(factor, x0):
                 points.extend(quadratic.roots(x, [ts.name]))
     return points, curve
 
@@ -358,8 +368,13 @@ def _cheaper_y(ts: TriangularSet, params, values, factors) -> list[Point] | None
         return None
     points = []
     for (factor, _), phi, c in zip(factors, phis, inits):
-        y = (-h[0] * inverse_mod(c, phi)) % phi
-        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor))
+        x0 = None
+        if phi.degree() == 1:               # x rational: y = -h0(x) / h1(x), a constant (c is h1 mod phi)
+            x0 = -phi[0] / phi[1]
+            y = fmpq_poly([-h[0](x0) / c[0]])
+        else:
+            y = (-h[0] * inverse_mod(c, phi)) % phi
+        points.extend(Point(x, phi, y_of_x=y, sets=[ts.name]) for x in roots_of_irreducible(factor, x0))
     return points
 
 
@@ -425,10 +440,10 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         return None
     fname, m = _LINE_ROOTS[name]
     if m is None:
-        f = univariate_at(fname, params, values)
+        f = univariate_multiple_at(fname, params, values)
         if f.degree() != 1:
             return None
-        m = f[0] / f[1]
+        m = fmpq(f[0]) / fmpq(f[1])
     lines = []
     for name in ("p1", "p2"):
         A, B, C, D, E, F = conic_at(name, params)
@@ -489,7 +504,7 @@ def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
         isolated_multiplicities(params, result.points)
         result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
     else:
-        intersection_multiplicities(params, result.points, found.get("resultant"))
+        intersection_multiplicities(params, result.points, found.get("resultant"), values)
     return result
 
 

@@ -17,15 +17,17 @@ through their compiled fmpq coefficient function.
 """
 from __future__ import annotations
 
+import re
 from math import lcm as _lcm
 from operator import itemgetter
 
-from flint import fmpq_poly
+from flint import fmpq_poly, fmpz_poly
 
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
-__all__ = ["in_y_at", "univariate_at", "named_coefficients", "conic_at", "is_es_resultant", "es_in_y", "es_mpolys", "as_mpoly",
-           "equivalent_y_equation", "integer_rows", "parameter_integers"]
+__all__ = ["in_y_at", "univariate_at", "univariate_multiple_at", "named_coefficients", "conic_at", "is_es_resultant",
+           "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation", "integer_rows", "parameter_integers",
+           "coefficients_at"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -33,22 +35,69 @@ COMPILED_UP_TO = 50
 _VARS = ("P", "Q", "R", "A", "B", "d")
 
 
-def _horner(terms: dict, var: int = 0) -> str:
-    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme."""
-    if var == len(_VARS) or all(not any(e[var:]) for e in terms):
-        return str(sum(terms.values()))
-    groups: dict = {}
-    for e, c in terms.items():
-        groups.setdefault(e[var], {})[e] = c
-    ks = sorted(groups, reverse=True)
-    v = _VARS[var]
+def _horner(terms: dict) -> str:
+    """Python code for sum c * V0^e0 ... V5^e5 over ``terms`` {exponents: int c}, by Horner's scheme in the
+    order of variables (chosen per sub-sum) that needs the fewest products and sums; a power V^k (k >= 2) is
+    written as the name ``Vk`` (computed once by :func:`_power_lines`), factors 1 and -1 are left out."""
+    return _cheapest(frozenset(terms.items()), tuple(range(len(_VARS))), {})[1]
 
-    def power(k):
-        return v if k == 1 else f"{v}**{k}"
-    acc = _horner(groups[ks[0]], var + 1)
-    for prev, k in zip(ks, ks[1:]):
-        acc = f"({acc})*{power(prev - k)} + {_horner(groups[k], var + 1)}"
-    return f"({acc})*{power(ks[-1])}" if ks[-1] else acc
+
+def _cheapest(items: frozenset, remaining: tuple, memo: dict) -> tuple[int, str]:
+    """(operations, code) of the cheapest Horner scheme of the sum ``items`` in the variables ``remaining``."""
+    key = (items, remaining)
+    got = memo.get(key)
+    if got is not None:
+        return got
+    live = [k for k in remaining if any(e[k] for e, _ in items)]
+    if not live:
+        got = memo[key] = (0, str(sum(c for _, c in items)))
+        return got
+    best = None
+    for var in live:
+        groups: dict = {}
+        for e, c in items:
+            groups.setdefault(e[var], []).append((e, c))
+        ks = sorted(groups, reverse=True)
+        rest = tuple(k for k in remaining if k != var)
+        v = _VARS[var]
+        cost, acc = _cheapest(frozenset(groups[ks[0]]), rest, memo)
+        for prev, k in zip(ks, ks[1:]):
+            c, code = _cheapest(frozenset(groups[k]), rest, memo)
+            acc, extra = _times(acc, v, prev - k)
+            acc = f"{acc} + {code}"
+            cost += c + extra + 1
+        acc, extra = _times(acc, v, ks[-1])
+        cost += extra
+        if best is None or cost < best[0]:
+            best = (cost, acc)
+    memo[key] = best
+    return best
+
+
+def _times(code: str, v: str, k: int) -> tuple[str, int]:
+    """(code for ``code`` * v^k, the products it adds): none for k = 0 or a factor 1 or -1."""
+    if k == 0:
+        return code, 0
+    pw = v if k == 1 else f"{v}{k}"
+    if code == "1":
+        return pw, 0
+    if code == "-1":
+        return f"-{pw}", 0
+    return f"({code})*{pw}", 1
+
+
+_POWER = re.compile(r"\b([PQRABd])(\d+)\b")
+
+
+def _power_lines(code: str) -> list[str]:
+    """The statements computing the powers V2 .. Vk that :func:`_horner` named in ``code`` (one product each)."""
+    powers: dict = {}
+    for v, k in _POWER.findall(code):
+        powers[v] = max(powers.get(v, 0), int(k))
+    lines = []
+    for v, top in powers.items():
+        lines.extend(f"{v}{k} = {v if k == 2 else f'{v}{k - 1}'}*{v}" for k in range(2, top + 1))
+    return lines
 
 
 def integer_rows(name: str, zero: tuple = ()):
@@ -72,9 +121,12 @@ def integer_rows(name: str, zero: tuple = ()):
             entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
         codes.append("(" + "".join(e + ", " for e in entries) + ")")
         degrees.append(D)
-    source = f"lambda {', '.join(_VARS)}: ({''.join(c + ', ' for c in codes)})"
-    f = eval(compile(source, f"<integer rows of {name}>", "eval"), {"__builtins__": {}})  # noqa: S307 - our own code
-    return f, tuple(degrees)
+    value = "".join(c + ", " for c in codes)
+    body = "".join(f"    {line}\n" for line in _power_lines(value))
+    source = f"def rows({', '.join(_VARS)}):\n{body}    return ({value})\n"
+    namespace: dict = {"__builtins__": {}}
+    exec(compile(source, f"<integer rows of {name}>", "exec"), namespace)  # noqa: S102 - our own code
+    return namespace["rows"], tuple(degrees)
 
 
 _LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: the last point's, reused (one
@@ -124,18 +176,20 @@ def _specialiser(name: str):
             cuts.append((start, start + w))
             start += w
 
-        def at(params):
-            vals = f(*params)
+        def at(params, exact=True):
+            vals = coefficients_at(name, params)
             return [fmpq_poly(list(vals[i:j])) for i, j in cuts]
         return at
     compiled_for: dict = {}          # the parameters that are 0 -> integer_rows for them (at most 32)
 
-    def at(params):
+    def at(params, exact=True):
         den, ints, zero = parameter_integers(params)
         got = compiled_for.get(zero)
         if got is None:
             got = compiled_for[zero] = integer_rows(name, zero)
         f, degrees = got
+        if not exact:                   # each row times den^k > 0: the integers themselves
+            return [fmpz_poly(list(r)) for r in f(*ints, den)]
         return [fmpq_poly(list(r), den ** k) if r else fmpq_poly([0]) for r, k in zip(f(*ints, den), degrees)]
     return at
 
@@ -172,24 +226,63 @@ def in_y_at(name: str, params, values=None) -> list[fmpq_poly]:
     """The named table polynomial at ``params`` (a tuple of fmpq) as coefficients in Q[x] of y^0 .. y^d,
     d its y-degree there (no trailing zero rows: the zero polynomial is ``[0]``).  ``values``: the classifier's
     exact condition values at ``params``, if at hand (a polynomial of named coefficients is read from them)."""
+    return _rows_at(name, params, values, True)
+
+
+def _rows_at(name: str, params, values, exact: bool) -> list:
+    """:func:`in_y_at`; with ``exact`` False each row may come as a positive integer multiple (fmpz_poly: the
+    large polynomials' integer rows without their denominators den^k)."""
     named = named_coefficients(name) if values is not None else None
-    if named is not None:
+    if named is not None and not exact:
+        rows = _named_multiple(name, named, values)
+    elif named is not None:
         zero = fmpq_poly([0])
         rows = [values.polynomial(tuple(row)) if row else zero for _, row in named]
     else:
         at = _SPECIALISERS.get(name)
         if at is None:
             at = _SPECIALISERS[name] = _specialiser(name)
-        rows = at(params)
+        rows = at(params, exact)
     while len(rows) > 1 and rows[-1] == 0:
         rows.pop()
+    return rows
+
+
+_NAMED_PLANS: dict = {}
+
+
+def _named_multiple(name: str, named, values) -> list[fmpz_poly]:
+    """The rows of a polynomial of named coefficients, each times den^D (D: the largest degree of its names in
+    :meth:`~p3p_classify.engine.classify.ConditionValues.integer`), as integer polynomials."""
+    plan = _NAMED_PLANS.get(name)
+    if plan is None:
+        plan = []
+        for _, row in named:
+            names = tuple(n for n in row if n is not None)
+            top = max((values.degree(n) for n in names), default=0)
+            plan.append((names, tuple(None if n is None else top - values.degree(n) for n in row)))
+        _NAMED_PLANS[name] = plan
+    den = values.den
+    rows = []
+    for names, shifts in plan:
+        ints = iter(values.pick(names) if len(names) > 1 else [values.integer(n) for n in names])
+        rows.append(fmpz_poly([0 if k is None else next(ints) * den ** k if k else next(ints) for k in shifts]))
     return rows
 
 
 def univariate_at(name: str, params, values=None) -> fmpq_poly:
     """The named table polynomial at ``params`` as a polynomial in x; ValueError if y still occurs
     (``values`` as in :func:`in_y_at`)."""
-    rows = in_y_at(name, params, values)
+    return _univariate(name, _rows_at(name, params, values, True))
+
+
+def univariate_multiple_at(name: str, params, values=None):
+    """:func:`univariate_at` up to a positive constant factor (fmpz_poly or fmpq_poly): the same degree, roots
+    and irreducible factors, cheaper for a large polynomial (its integer row, without the denominator)."""
+    return _univariate(name, _rows_at(name, params, values, False))
+
+
+def _univariate(name: str, rows: list):
     if len(rows) > 1:
         raise ValueError(f"{name} depends on y at this point")
     return rows[0]
@@ -268,7 +361,7 @@ def conic_at(name: str, params) -> tuple:
     A x^2 + B x y + C y^2 + D x + E y + F (its compiled coefficient function; no polynomials built)."""
     got = _CONICS.get(name)
     if got is None:
-        f, widths = coefficient_function(name)
+        _, widths = coefficient_function(name)
         if any(w > 3 - j for j, w in enumerate(widths)) or len(widths) > 3:
             raise ValueError(f"{name} is not a conic")
         start = [sum(widths[:j]) for j in range(len(widths))]
@@ -277,9 +370,27 @@ def conic_at(name: str, params) -> tuple:
             return start[j] + i if j < len(widths) and i < widths[j] else None
         where = [index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))]
         pad = sum(widths)       # a missing coefficient reads the 0 appended after the values
-        got = _CONICS[name] = (f, itemgetter(*(pad if k is None else k for k in where)))
-    f, pick = got
-    return pick(f(*params) + (0,))
+        got = _CONICS[name] = itemgetter(*(pad if k is None else k for k in where))
+    return got(coefficients_at(name, params) + (0,))
+
+
+_VALUES: dict = {}     # name -> [its coefficient function, (params, its values there): the last point's]
+
+
+def coefficients_at(name: str, params) -> tuple:
+    """The values of the named polynomial's compiled coefficient function
+    (:func:`~p3p_classify.table.polynomials.coefficient_function`) at ``params``; the last point's are reused
+    (p1 and p2 are read as rows and as conics at one point).  The pair (params, values) is one reference, read
+    and replaced at once."""
+    got = _VALUES.get(name)
+    if got is None:
+        got = _VALUES[name] = [coefficient_function(name)[0], (None, None)]
+    last = got[1]
+    if last[0] is params:
+        return last[1]
+    vals = got[0](*params)
+    got[1] = (params, vals)
+    return vals
 
 
 _RESULTANT: dict = {}

@@ -84,3 +84,52 @@ def test_rational_x_on_a_quadratic_fibre_tells_the_two_y_apart_as_the_certified_
                     kind = "rational" if fast[0].y_of_x is not None else "real" if fast[0].y.is_real else "complex"
                     checked[kind] += 1
     assert all(checked.values()), checked
+
+
+def test_integer_rows_are_the_polynomials_values():
+    """The compiled Horner code of a large polynomial (some parameters known to be 0) gives d^D times its
+    coefficients at p = P/d, ...: checked against the fmpq coefficient function at random points."""
+    import random
+
+    from flint import fmpq
+
+    from p3p_classify.engine.specialise import integer_rows
+    from p3p_classify.table.polynomials import coefficient_function
+    rng = random.Random(5)
+    for name in ("R8", "Y1", "S", "TS3a"):
+        f_q, widths = coefficient_function(name)
+        for zero in ((), (4,), (0, 2)):
+            f, degrees = integer_rows(name, zero)
+            for _ in range(5):
+                d = rng.randint(1, 10 ** 6)
+                ints = [0 if k in zero else rng.randint(-10 ** 9, 10 ** 9) for k in range(5)]
+                want = f_q(*(fmpq(v, d) for v in ints))
+                got, start = f(*ints, d), 0
+                for j, w in enumerate(widths):
+                    row = list(got[j]) + [0] * (w - len(got[j]))
+                    assert [fmpq(v, d ** degrees[j]) for v in row[:w]] == list(want[start:start + w]), (name, zero)
+                    start += w
+
+
+def test_univariate_multiple_is_a_positive_multiple():
+    """univariate_multiple_at is univariate_at times a positive constant, on the strata's points."""
+    import random
+
+    from flint import fmpq_poly
+
+    from p3p_classify.engine.classify import classify_point
+    from p3p_classify.engine.specialise import univariate_at, univariate_multiple_at
+    from p3p_classify.research.strata import SAMPLERS
+    rng = random.Random(3)
+    for sample in SAMPLERS.values():
+        drawn = sample(rng)
+        params = drawn[0] if isinstance(drawn[0], tuple) else drawn
+        values = classify_point(params).values
+        for name in ("R", "R8", "S", "b0", "cubic", "xline", "TS3a"):
+            f = univariate_at(name, params, values)
+            g = fmpq_poly(univariate_multiple_at(name, params, values))
+            if f == 0:
+                assert g == 0
+                continue
+            ratio = g[g.degree()] / f[f.degree()]
+            assert ratio > 0 and g == f * ratio, (name, params)
