@@ -20,8 +20,9 @@ Printed (nothing is asserted; speed is never a test):
   are the same;
 * per stratum of :data:`p3p_classify.research.strata.SAMPLERS`: the engine (``solve_point``: classify,
   solve, curves, 30 digits) beside the independent route (:mod:`p3p_classify.verify.oracle`: resultant
-  and factorisation over Q), the two interleaved per point in CPU time, and their ratio (the aim: at
-  most 0.5);
+  and factorisation over Q), the two interleaved per point in CPU time, each run on emptied per-point
+  memos (:func:`p3p_classify.exact.memo.clear_point_memos`: a new batch line's cost), and their ratio
+  (the aim: at most 0.5);
 * the height exponent (how CPU time grows with the bit height of the parameters: the slope of
   log time over log height) and the cost of ``--digits`` 30 / 100 / 300.
 
@@ -47,6 +48,7 @@ sys.path.insert(0, ROOT)
 
 # imported once here, not inside the timed functions (an import statement costs about 0.5 us a call)
 from p3p_classify.engine.solve import solve_point  # noqa: E402
+from p3p_classify.exact.memo import clear_point_memos  # noqa: E402
 from p3p_classify.io.report import result_to_dict  # noqa: E402
 from p3p_classify.table.polynomials import es_polynomials  # noqa: E402
 from p3p_classify.verify.oracle import _isolated_next_to_curve, oracle_solutions  # noqa: E402
@@ -149,8 +151,10 @@ def dask_table(command: str, unique: list[str], n: int, k: int, tmp: str) -> Non
 
 
 def _best(fn, *args, repeat: int = 3) -> float:
+    """The least CPU time of fn(*args) over ``repeat`` runs, each on emptied per-point memos."""
     best = math.inf
     for _ in range(repeat):
+        clear_point_memos()
         t = time.process_time()
         fn(*args)
         best = min(best, time.process_time() - t)
@@ -159,15 +163,20 @@ def _best(fn, *args, repeat: int = 3) -> float:
 
 def _best_pair(f, g, args, repeat: int = 5) -> tuple[float, float]:
     """The least CPU time of f(*args) and of g(*args) over ``repeat`` runs, the two interleaved (a shared
-    machine slows both alike)."""
+    machine slows both alike).  The per-point memos (:mod:`p3p_classify.exact.memo`: isolations, factors,
+    the last point's integers) are emptied before every run of either, so that a point timed several
+    times costs each time what a new batch line costs."""
     bf = bg = math.inf
     for _ in range(repeat):
+        clear_point_memos()
         t = time.process_time()
         f(*args)
         u = time.process_time()
+        clear_point_memos()
+        v = time.process_time()
         g(*args)
         w = time.process_time()
-        bf, bg = min(bf, u - t), min(bg, w - u)
+        bf, bg = min(bf, u - t), min(bg, w - v)
     return bf, bg
 
 

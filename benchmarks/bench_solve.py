@@ -2,6 +2,7 @@
 
     python3 benchmarks/bench_solve.py [--n 300] [--repeat 3] [--sympy 5] [--batch-lines 20000]
 
+Every timed run starts on emptied per-point memos (:func:`p3p_classify.exact.memo.clear_point_memos`).
 Instances are random rational scenes (exact: rational unit bearings and depths) from
 :mod:`p3p_classify.geometry.generator` (kind ``generic``), so every instance has a rational true
 solution and a quartic with a rational root.  Per instance and method the best of
@@ -40,6 +41,7 @@ from p3p_classify.exact.precision import precision  # noqa: E402
 from p3p_classify.exact.bivariate import in_y  # noqa: E402
 from p3p_classify.io.report import result_to_dict  # noqa: E402
 from p3p_classify.engine.solve import solve_point  # noqa: E402
+from p3p_classify.exact.memo import clear_point_memos  # noqa: E402
 
 
 # ---- instances -------------------------------------------------------------------------------------
@@ -129,6 +131,9 @@ def sympy_route(params, digits=30):
 # ---- timing ------------------------------------------------------------------------------------------
 
 def _time(fn, *args):
+    """Wall time of fn(*args), on emptied per-point memos (:mod:`p3p_classify.exact.memo`): each repeat of an
+    instance then costs what a new batch line costs, not a second look at a point already solved."""
+    clear_point_memos()
     t = time.perf_counter()
     fn(*args)
     return time.perf_counter() - t

@@ -23,6 +23,7 @@ from operator import itemgetter
 
 from flint import fmpq_poly, fmpz_poly
 
+from p3p_classify.exact.memo import last_point_memo, on_clear
 from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_function, compiled
 
 __all__ = ["in_y_at", "univariate_at", "univariate_multiple_at", "named_coefficients", "conic_at", "is_es_resultant",
@@ -129,7 +130,7 @@ def integer_rows(name: str, zero: tuple = ()):
     return namespace["rows"], tuple(degrees)
 
 
-_LAST_POINT: list = [(None, None)]        # [(params, (den, integers, zeros))]: the last point's, reused (one
+_LAST_POINT: list = last_point_memo((None, None))        # [(params, (den, integers, zeros))]: the last point's, reused (one
                                           # reference, read and replaced at once: safe across threads)
 
 
@@ -375,6 +376,7 @@ def conic_at(name: str, params) -> tuple:
 
 
 _VALUES: dict = {}     # name -> [its coefficient function, (params, its values there): the last point's]
+on_clear(lambda: [entry.__setitem__(1, (None, None)) for entry in _VALUES.values()])
 
 
 def coefficients_at(name: str, params) -> tuple:

@@ -5,7 +5,8 @@ refinement steps, an optional cap), every number -> text conversion (``decimal``
 root isolation and refinement (``isolation``), algebraic numbers with isolating balls and their
 exact comparisons (``algebraic``), the certified quartic of the main branch and its roots
 (``quartic``); beside them reading input as rationals (``rationals``), polynomials in (x, y) as
-lists over Q[x] (``bivariate``) and small exact vector helpers (``linalg``).
+lists over Q[x] (``bivariate``), small exact vector helpers (``linalg``) and the registry of per-point
+memos that benchmarks clear between runs (``memo``).
 
 May import: flint, the standard library and :mod:`p3p_classify.errors`; nothing else of the package.
 """

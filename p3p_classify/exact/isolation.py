@@ -21,10 +21,10 @@ that 10^5 digits cost a few Newton steps at the final precision.
 from __future__ import annotations
 
 import math as _math
-from functools import lru_cache
 
 from flint import acb, acb_poly, arb, arb_poly, ctx, fmpq_poly, fmpz_poly
 
+from p3p_classify.exact.memo import point_memo
 from p3p_classify.exact.precision import BASE_PREC, precision
 
 __all__ = ["isolate", "isolate_coeffs", "sturm_real_root_count", "newton_polygon", "BallPolynomial",
@@ -44,7 +44,7 @@ def isolate(poly: fmpz_poly, prec: int) -> tuple:
     return isolate_coeffs(tuple(int(c) for c in poly.coeffs()), prec)
 
 
-@lru_cache(maxsize=4096)
+@point_memo(maxsize=4096)
 def isolate_coeffs(coeffs: tuple, prec: int) -> tuple:
     """:func:`isolate` of the polynomial with integer coefficients ``coeffs`` (constant first)."""
     if len(coeffs) > 2 and (_log2_spread(coeffs) > SPREAD_BITS or _bits(coeffs) > HUGE_BITS):
@@ -97,7 +97,7 @@ def _log2_spread(coeffs: tuple) -> float:
     return max(e[0] for e in edges) - min(e[0] for e in edges)
 
 
-@lru_cache(maxsize=1024)
+@point_memo(maxsize=1024)
 def sturm_real_root_count(coeffs: tuple) -> int:
     """Number of distinct real roots of a squarefree integer polynomial (constant first), by Sturm over Q."""
     f = fmpq_poly(list(coeffs))

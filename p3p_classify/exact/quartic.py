@@ -17,7 +17,6 @@ returns None and the caller uses the exact route (factorisation over Q + isolati
 """
 from __future__ import annotations
 
-from functools import lru_cache
 from math import isfinite
 
 from flint import acb, arb, ctx, fmpq, fmpz, fmpz_poly
@@ -25,6 +24,7 @@ from flint import acb, arb, ctx, fmpq, fmpz, fmpz_poly
 from p3p_classify.errors import InternalError, PrecisionError
 from p3p_classify.exact.algebraic import AlgebraicNumber, arb_interval, factor_over_q
 from p3p_classify.exact.isolation import BallPolynomial, newton_certify, refine_real_root
+from p3p_classify.exact.memo import last_point_memo, point_memo
 from p3p_classify.exact.precision import BASE_PREC, check_precision, next_precision, precision
 
 __all__ = ["quartic_discriminant", "real_root_count", "ferrari_roots", "certify_simple_real_root",
@@ -249,7 +249,7 @@ def _integer_in(t: arb):
 #: table has no root modulo them; measured on generic instances)
 _WITNESS_PRIMES = (7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47)
 _POWERS_MOD = {p: tuple((t, t * t % p, t * t * t % p, t ** 4 % p) for t in range(1, p)) for p in _WITNESS_PRIMES}
-_LAST_MODULAR: list = [(None, True)]      # [(coeffs, answer)]: the last polynomial's (its real roots share it)
+_LAST_MODULAR: list = last_point_memo((None, True))      # [(coeffs, answer)]: the last polynomial's (its real roots share it)
 
 
 def has_rational_root_mod_small_primes(coeffs: tuple) -> bool:
@@ -282,7 +282,7 @@ def has_rational_root_mod_small_primes(coeffs: tuple) -> bool:
     return answer
 
 
-@lru_cache(maxsize=1024)
+@point_memo(maxsize=1024)
 def _factors_of(coeffs: tuple) -> tuple:
     """Irreducible factors over Q of the integer polynomial ``coeffs`` (highest degree first)."""
     return tuple(f for f, _ in factor_over_q(fmpz_poly(list(reversed(coeffs)))))
