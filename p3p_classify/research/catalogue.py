@@ -22,13 +22,16 @@ from flint import fmpq
 
 from p3p_classify.table.decomposition import PARAMETERS
 
-__all__ = ["load", "build", "summary_table", "degenerate_reason", "PATH"]
+__all__ = ["load", "build", "summary_table", "degenerate_reason", "PATH", "KIND_OF_STRATUM"]
 
 PATH = "catalogue.jsonl"
 #: strata of :data:`p3p_classify.geometry.generator.UNREACHABLE` whose reason reports an exact search
 #: that found no rational scene, not a proof that none exists ("not found", never "no", in the table)
 SEARCHED_ONLY = ("M (TS3)", "M,I6=0 (TS6)")
 NO_CONSTRUCTION = "real scenes exist; the scene generator has no rational construction"
+#: sampler strata that a generator kind of another name constructs: a camera on the danger cylinder sees
+#: its true pose as a double solution (det J = 0 there; the catalogue's record shows the multiplicity 2)
+KIND_OF_STRATUM = {"double solution (det J = 0)": "danger-cylinder"}
 ATTEMPTS = 400          # sampler draws per stratum while looking for a realizable instance
 
 
@@ -222,7 +225,7 @@ def build(reuse=None) -> list[dict]:
     from p3p_classify.research.strata import SAMPLERS
     rows = []
     for name, sampler in SAMPLERS.items():
-        rows.append(_record(name, sampler, name if name in KINDS else None))
+        rows.append(_record(name, sampler, name if name in KINDS else KIND_OF_STRATUM.get(name)))
     for kind in KINDS:
         if kind not in SAMPLERS:
             rows.append(_record(kind, None, kind))

@@ -175,3 +175,15 @@ def test_no_means_proven_and_not_found_means_searched():
     by = {r["stratum"]: r for r in rows}
     assert by["b=0"]["rational_scene_status"] == "no" and by["seed I0=0"]["rational_scene_status"] == "no"
     assert by["sets TS2+TS15"]["real_scene_status"] == "no"
+
+
+def test_strata_built_by_a_generator_kind_of_another_name_have_its_rational_scene():
+    from p3p_classify import scene, solve_scene
+    from p3p_classify.research.catalogue import KIND_OF_STRATUM
+    rows = {r["stratum"]: r for r in catalogue.load()}
+    for stratum, kind in KIND_OF_STRATUM.items():
+        rec = rows[stratum]
+        assert rec["generator_kind"] == kind and rec["rational_scene_status"] == "yes"
+        # the scene's exact solve lands on the stratum: here a double solution
+        res = solve_scene(scene(rec["rational_scene"]["world"], rec["rational_scene"]["bearings"]))
+        assert 2 in [pose.multiplicity for pose in res.poses]
