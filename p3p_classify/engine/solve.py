@@ -18,7 +18,7 @@ from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
 from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import (conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
+from p3p_classify.engine.specialise import (conic_integers, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
                                             univariate_at, univariate_multiple_at)
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
@@ -399,25 +399,24 @@ def _merge(groups: list[list[Point]]) -> list[Point]:
 #: the sets [f(x), FREE] (each root of f a vertical line of solutions)
 _LINE_SETS = frozenset(n for n, ts in TABLE_BY_NAME.items() if ts.chain[1] == FREE and ts.chain[0] != FREE)
 
-#: c -> the Curve x - c (whether a vertical line has a physical point depends on c only: x = c > 0, then
-#: y > 0 large makes v > 0); immutable, shared
+#: (numerator, denominator) of c -> the Curve x - c (whether a vertical line has a physical point depends on c
+#: only: x = c > 0, then y > 0 large makes v > 0); immutable, shared
 _VERTICAL: dict = {}
-_LAST_VERTICAL: list = [(None, None)]    # [(c, its Curve)]: the last line's, reused (one reference, read and
-                                         # replaced at once; an fmpq compares cheaper than it hashes)
 
 
 def _fixed_root(name: str):
-    """-c for a line set whose f = f1 x + f0 is free of the parameters (c = -f0 / f1 then fixed: read once,
-    exactly); None otherwise (f is specialised at each point)."""
+    """(n, d), d > 0, with -c = n / d for a line set whose f = f1 x + f0 is free of the parameters (c = -f0 / f1
+    then fixed: read once, exactly); None otherwise (f is specialised at each point)."""
     from p3p_classify.table.text import flint_namespace
     P = flint_namespace()[name]
     if any(P.degrees()[:len(PARAMETERS)]) or P.degrees()[len(PARAMETERS)] != 1:
         return None
     f = univariate_at(name, tuple(fmpq(0) for _ in PARAMETERS))
-    return f[0] / f[1]
+    m = f[0] / f[1]
+    return int(m.p), int(m.q)
 
 
-#: line set -> (its f's name, -c when f is free of the parameters, else None)
+#: line set -> (its f's name, -c as (n, d) when f is free of the parameters, else None)
 _LINE_ROOTS = {n: (TABLE_BY_NAME[n].chain[0], _fixed_root(TABLE_BY_NAME[n].chain[0])) for n in sorted(_LINE_SETS)}
 
 
@@ -431,7 +430,11 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
     the line: none when the lines H1, H2 are parallel and distinct, or cross on x = c.  (Equal lines
     would make p1, p2 proportional: left to the general route, as is an isolated point, whose sets
     the walk names.)  The gcd of p1, p2 is then x - c (monic, as flint's gcd and factorisation give it).
-    (Written with m = -c: fewer fmpq operations.)
+
+    All in integers: with m = -c = n / d (d > 0) and each conic's coefficients times a positive integer
+    (:func:`~p3p_classify.engine.specialise.conic_integers`; every test is homogeneous in each conic's
+    coefficients), the tests read d E = n B, d^2 F = n g and so on, g = d D - n A being d times the
+    cofactor's constant D - m A.
     """
     for name in cls.sets:
         if name in _LINE_SETS:
@@ -443,36 +446,31 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         f = univariate_multiple_at(fname, params, values)
         if f.degree() != 1:
             return None
-        m = fmpq(f[0]) / fmpq(f[1])
-    lines = []
-    for name in ("p1", "p2"):
-        A, B, C, D, E, F = conic_at(name, params)
-        if C:
-            return None
-        gamma = D - m * A
-        if E != m * B or F != m * gamma:
-            return None
-        lines.append((A, B, gamma))
-    (a1, b1, g1), (a2, b2, g2) = lines
-    det = a1 * b2 - a2 * b1
-    if not det:
-        if a1 * g2 == a2 * g1 and b1 * g2 == b2 * g1:
-            return None
-    elif b1 * g2 - b2 * g1 + m * det:
+        q = fmpq(f[0]) / fmpq(f[1])
+        m = (int(q.p), int(q.q))
+    n, d = m
+    A, B, C, D, E, F = conic_integers("p1", params)
+    g1 = d * D - n * A
+    if C or d * E != n * B or d * d * F != n * g1:
         return None
-    last = _LAST_VERTICAL[0]
-    if last[0] is not None and last[0] == m:
-        curve = last[1]
-    else:
-        c = -m
-        key = (int(c.p), int(c.q))              # (hashing an fmpq is dear)
-        curve = _VERTICAL.get(key)
-        if curve is None:
-            if len(_VERTICAL) >= 256:
-                _VERTICAL.clear()
-            line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
-            curve = _VERTICAL[key] = Curve(line, line_is_physical(key[1], 0, -key[0], params[2]))
-        _LAST_VERTICAL[0] = (m, curve)
+    a1, b1 = A, B
+    A, B, C, D, E, F = conic_integers("p2", params)
+    g2 = d * D - n * A
+    if C or d * E != n * B or d * d * F != n * g2:
+        return None
+    det = a1 * B - A * b1
+    if not det:
+        if a1 * g2 == A * g1 and b1 * g2 == B * g1:
+            return None
+    elif b1 * g2 - B * g1 + n * det:
+        return None
+    curve = _VERTICAL.get(m)
+    if curve is None:
+        if len(_VERTICAL) >= 256:
+            _VERTICAL.clear()
+        cn = -n                                 # c = cn / d
+        line = _XY.from_dict({(1, 0): 1, (0, 0): fmpq(n, d)} if n else {(1, 0): 1})
+        curve = _VERTICAL[m] = Curve(line, line_is_physical(d, 0, -cn, params[2]))
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
     result.curves = [curve]

@@ -28,7 +28,7 @@ from p3p_classify.table.polynomials import FLINT_FROM_BITS, XY, coefficient_func
 
 __all__ = ["in_y_at", "univariate_at", "univariate_multiple_at", "named_coefficients", "conic_at", "is_es_resultant",
            "es_in_y", "es_mpolys", "as_mpoly", "equivalent_y_equation", "integer_rows", "parameter_integers",
-           "coefficients_at"]
+           "coefficients_at", "conic_integers"]
 
 #: polynomials with more terms than this are "large" (see :func:`equivalent_y_equation`)
 COMPILED_UP_TO = 50
@@ -373,6 +373,43 @@ def conic_at(name: str, params) -> tuple:
         pad = sum(widths)       # a missing coefficient reads the 0 appended after the values
         got = _CONICS[name] = itemgetter(*(pad if k is None else k for k in where))
     return got(coefficients_at(name, params) + (0,))
+
+
+_INTEGER_CONICS: dict = {}      # (name, the parameters that are 0) -> compiled code (per stratum: at most 64)
+
+
+def _integer_conic(name: str, zero: tuple):
+    """``f(P, Q, R, A, B, d)``: the conic coefficients (A, B, C, D, E, F) of the named polynomial at
+    p = P/d, ..., b = B/d, each times d^D (D: the largest total degree of a coefficient in the parameters,
+    every coefficient homogenised to it with d).  ``zero``: positions of the parameters known to be 0."""
+    P = compiled(name)
+    coeffs = {}
+    for i, j, c in P.terms:
+        if i + j > 2:
+            raise ValueError(f"{name} is not a conic")
+        terms = {tuple(e): int(v) for e, v in c.to_dict().items() if not any(e[k] for k in zero)}
+        if terms:
+            coeffs[(i, j)] = terms
+    D = max((sum(e) for terms in coeffs.values() for e in terms), default=0)
+    codes = [_horner({e + (D - sum(e),): v for e, v in coeffs[ij].items()}) if ij in coeffs else "0"
+             for ij in _CONIC_EXPONENTS]
+    value = ", ".join(codes)
+    body = "".join(f"    {line}\n" for line in _power_lines(value))
+    source = f"def conic({', '.join(_VARS)}):\n{body}    return ({value},)\n"
+    namespace: dict = {"__builtins__": {}}
+    exec(compile(source, f"<integer conic of {name}>", "exec"), namespace)  # noqa: S102 - our own code
+    return namespace["conic"]
+
+
+def conic_integers(name: str, params) -> tuple:
+    """:func:`conic_at` times one positive integer (a power of the parameters' common denominator): the
+    integers (A, B, C, D, E, F), Python ints at ordinary heights (no fmpq made).  Enough for every test that is
+    homogeneous in the six coefficients (a zero test, a proportionality, a 2x2 determinant's sign)."""
+    den, ints, zero = parameter_integers(params)
+    f = _INTEGER_CONICS.get((name, zero))
+    if f is None:
+        f = _INTEGER_CONICS[(name, zero)] = _integer_conic(name, zero)
+    return f(*ints, den)
 
 
 _VALUES: dict = {}     # name -> [its coefficient function, (params, its values there): the last point's]

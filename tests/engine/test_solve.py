@@ -198,9 +198,9 @@ def test_vertical_curve_fixed_root_matches_the_specialised_line(monkeypatch):
             fname, m = _solve._LINE_ROOTS[line]
             if m is not None:
                 f = _univariate_at(fname, params, cls.values)
-                assert f.degree() == 1 and f[0] == m * f[1]           # m = -c, f(c) = 0
+                assert f.degree() == 1 and f[0] * m[1] == m[0] * f[1]     # m = -c = n / d, f(c) = 0
             cases.append((params, cls, _to_dict(_solve._vertical_curve(params, cls, cls.values))))
     monkeypatch.setattr(_solve, "_LINE_ROOTS", {n: (f, None) for n, (f, _) in _solve._LINE_ROOTS.items()})
-    monkeypatch.setattr(_solve, "_LAST_VERTICAL", [(None, None)])
+    monkeypatch.setattr(_solve, "_VERTICAL", {})
     for params, cls, want in cases:
         assert _to_dict(_solve._vertical_curve(params, cls, cls.values)) == want
