@@ -83,7 +83,7 @@ def is_physical(pt, r) -> bool:
         if x <= 0:                                  # x rational and not positive: no balls needed
             return False
         with precision(BASE_PREC):                 # x exact, y's ball (rigorous) first
-            known = ball_physical(arb(x), pt.y.ball(BASE_PREC).real, arb(r))
+            known = ball_physical(arb(x), pt.y_ball(BASE_PREC).real, arb(r))
     else:
         xb, yb = pt.balls(BASE_PREC)               # balls first (rigorous), exact signs where they do not decide
         with precision(BASE_PREC):

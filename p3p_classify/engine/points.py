@@ -8,15 +8,15 @@ Q[x] of y^0, y^1, ... (``in_y`` form).
 """
 from __future__ import annotations
 
-from flint import acb, fmpq, fmpq_poly
+from flint import acb, arb, fmpq, fmpq_poly
 
-from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive
+from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive, roots_of_irreducible
 from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
 from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, next_precision, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 from p3p_classify.table.polynomials import XY
 
-__all__ = ["Point", "CertifiedPoint", "Curve", "exact_form", "horner"]
+__all__ = ["Point", "CertifiedPoint", "QuadraticPoint", "Curve", "exact_form", "horner"]
 
 
 def horner(coeffs, x):
@@ -125,6 +125,10 @@ class Point:
                 return xb, eval_q(self.y_of_x, xb)
         return xb, self.y.ball(prec)
 
+    def y_ball(self, prec: int = BASE_PREC) -> acb:
+        """A ball around y at about ``prec`` bits (rigorous)."""
+        return self.balls(prec)[1]
+
     # -- exact tests -------------------------------------------------------------------
     def _reduce(self, E: list[fmpq_poly]) -> list[fmpq_poly]:
         """E reduced modulo the point's triangular description: [e0] (y in Q(x)) or [e0, e1]."""
@@ -208,6 +212,65 @@ class Point:
             xs, ys = self.digits(12)
             return f"Point(x={xs}, y={ys}, multiplicity={self.multiplicity})"
         return f"Point(complex, x={self.x!r})"
+
+
+class QuadraticPoint(Point):
+    """A real solution with x rational and y a real root of the irreducible quadratic ``psi`` over Q
+    (psi = e2 y^2 + e1 y + e0, e2 > 0, discriminant delta = e1^2 - 4 e2 e0 > 0): the larger root when ``upper``.
+
+    y's balls come from the closed form (-e1 +- sqrt(delta)) / (2 e2), rigorous enclosures at any precision;
+    the algebraic number y (a root isolation of psi) is made only when asked for (:attr:`y`: exact forms,
+    comparisons with other points), so the physical test, the multiplicities and the decimals need no isolation.
+    """
+
+    __slots__ = ("_psi", "_upper")
+
+    def __init__(self, x: AlgebraicNumber, phi: fmpq_poly, quadratic, psi, upper: bool, sets=()):
+        super().__init__(x, phi, quadratic=quadratic, sets=sets)
+        self._psi, self._upper = psi, upper
+
+    @property
+    def y(self) -> AlgebraicNumber:
+        """y as an exact algebraic number (psi's roots isolated on first use; real, ascending)."""
+        if self._y is None:
+            low, high = roots_of_irreducible(self._psi)
+            self._y = high if self._upper else low
+        return self._y
+
+    @property
+    def is_real(self) -> bool:
+        """Always True: x is rational and psi's discriminant is positive."""
+        return True
+
+    def y_ball(self, prec: int = BASE_PREC) -> acb:
+        """y's ball from the closed form (the root of larger size first, the other as e0 / (e2 times it): no
+        cancellation), or from y once that is made."""
+        if self._y is not None:
+            return self._y.ball(prec)
+        e0, e1, e2 = (int(c) for c in self._psi.coeffs())
+        with precision(prec):
+            s = arb(e1 * e1 - 4 * e2 * e0).sqrt()
+            big = -(e1 + s) if e1 >= 0 else s - e1          # -e1 -+ sqrt(delta), the one of larger size
+            larger = big / (2 * e2)
+            y = (2 * e0) / big if self._upper == (e1 >= 0) else larger
+            return acb(y)
+
+    def balls(self, prec: int = BASE_PREC):
+        """Balls (x, y) at about ``prec`` bits."""
+        return self.x.ball(prec), self.y_ball(prec)
+
+    def same_as(self, other: "Point") -> bool:
+        """Exactly: is ``other`` the same solution?  (Two such points above one x: the same root of one psi.)"""
+        if isinstance(other, QuadraticPoint) and self._y is None and other._y is None and self._psi == other._psi:
+            return self.x.equals(other.x) and self._upper == other._upper
+        return super().same_as(other)
+
+    def digits(self, n: int = 30) -> tuple[str, str]:
+        """(x, y) as decimal strings with ``n`` correct significant digits (y irrational: psi is irreducible)."""
+        if self._y is not None:
+            return super().digits(n)
+        return self.x.digits(n), digits_of_balls(lambda prec: self.y_ball(prec).real, n,
+                                                 what=f"{n} digits of a solution's y")
 
 
 def _lin_digits(point: Point, n: int) -> str:

@@ -17,7 +17,7 @@ from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, Conditio
 from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
-from p3p_classify.engine.points import CertifiedPoint, Curve, Point
+from p3p_classify.engine.points import CertifiedPoint, Curve, Point, QuadraticPoint
 from p3p_classify.engine.specialise import (conic_integers, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
                                             univariate_at, univariate_multiple_at)
 from p3p_classify.errors import InputError, InternalError
@@ -241,8 +241,9 @@ class _QuadraticFibre:
         """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational (the
         discriminant, nonzero here, a rational square): y = h(x) with h constant.  Otherwise psi is irreducible
         over Q and its two roots are told apart exactly: the +sqrt(disc) candidate is the larger real root when
-        c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign of c2 (read off
-        an isolating ball; None where the ball does not show it)."""
+        c2 > 0 (the smaller when c2 < 0: a :class:`~p3p_classify.engine.points.QuadraticPoint`, whose y is isolated
+        only when asked for), or the non-real root whose imaginary part has the sign of c2 (read off an isolating
+        ball; None where the ball does not show it)."""
         c2, c1, phi = self.c2[0], self.c1[0], self.phi
         disc = self.disc[0]
         root = rational_sqrt(disc)
@@ -250,16 +251,15 @@ class _QuadraticFibre:
             return [Point(x, phi, y_of_x=fmpq_poly([(s - c1) / (2 * c2)]), sets=sets) for s in (root, -root)]
         psi = primitive(fmpq_poly([self.c0[0], c1, c2]))
         self._psi_factors = [psi]
-        low, high = roots_of_irreducible(psi)
-        if disc > 0:                                         # real: ascending from the isolation
-            plus, minus = (high, low) if c2 > 0 else (low, high)
-        else:
-            up = [z for z in (low, high) if z.current_ball().imag > 0]
-            if len(up) != 1:
-                return None
-            plus = up[0] if c2 > 0 else (low if up[0] is high else high)
-            minus = high if plus is low else low
         quadratic = (self.c2, self.c1, self.c0)
+        if disc > 0:                # real: y is psi's larger root (c2 > 0) or smaller one, isolated when asked for
+            return [QuadraticPoint(x, phi, quadratic, psi, upper, sets=sets) for upper in (c2 > 0, not c2 > 0)]
+        low, high = roots_of_irreducible(psi)
+        up = [z for z in (low, high) if z.current_ball().imag > 0]
+        if len(up) != 1:
+            return None
+        plus = up[0] if c2 > 0 else (low if up[0] is high else high)
+        minus = high if plus is low else low
         return [Point(x, phi, quadratic=quadratic, y=y, sets=sets) for y in (plus, minus)]
 
 
