@@ -69,7 +69,7 @@ def is_physical(pt, r) -> bool:
 
     A certified point that already knows its verdict (``pt.physical``) answers at once.
     """
-    known = getattr(pt, "physical", None)
+    known = pt.physical
     if known is not None:
         return known
     if not pt.is_real:

@@ -84,6 +84,9 @@ class Point:
 
     __slots__ = ("x", "_phi", "_y_of_x", "quadratic", "_y", "multiplicity", "sets")
 
+    #: the physical verdict when known without a test (a certified point's, see :class:`CertifiedPoint`); None here
+    physical = None
+
     def __init__(self, x: AlgebraicNumber, phi: fmpq_poly, y_of_x=None, quadratic=None, y=None, sets=()):
         self.x, self._phi = x, phi
         self._y_of_x = y_of_x         # h with y = h(x), reduced mod phi

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import warnings as _warnings
 from functools import cmp_to_key
+from math import gcd as _gcd
 
-from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
+from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
 
 from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, ConditionValues, classify_point
 from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
@@ -295,6 +296,18 @@ def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
     return fmpq_poly(dense)
 
 
+def _line(f) -> tuple:
+    """(primitive(f), its root) for a polynomial f of degree 1 (fmpz_poly or fmpq_poly), from integers."""
+    if not isinstance(f, fmpz_poly):
+        f = f.numer()
+    f0, f1 = int(f[0]), int(f[1])
+    g = _gcd(f0, f1)
+    if f1 < 0:
+        g = -g
+    f0, f1 = f0 // g, f1 // g
+    return fmpz_poly([f0, f1]), fmpq(-f0, f1)
+
+
 def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list[Point], bool]:
     """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve).
 
@@ -309,7 +322,11 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
         return [], True
     if f.degree() <= 0:
         return [], False
-    factors = [(primitive(f), 1)] if f.degree() == 1 else factor_over_q(f)     # a line is irreducible
+    if f.degree() == 1:                     # a line is irreducible; its root at hand
+        factor, x0 = _line(f)
+        factors = [(factor, 1)]
+    else:
+        factors, x0 = factor_over_q(f), None
     if found is not None and is_es_resultant(fx):
         found["resultant"] = factors
     if gy != FREE:
@@ -319,13 +336,14 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     points = []
     curve = False
     g = in_y_at(gy, params) if gy != FREE else None
+    root = x0                   # the root of a linear f, else None
     for factor, _ in factors:
         if g is None:
             curve = True
             continue
+        x0 = root if root is not None else fmpq(-factor[0], factor[1]) if factor.degree() == 1 else None
         phi = fmpq_poly(factor)
-        d = len(g) - 1          # y-degree of the set's polynomial on this stratum
-        x0 = -phi[0] / phi[1] if phi.degree() == 1 else None      # x rational: values, not remainders
+        d = len(g) - 1          # y-degree of the set's polynomial on this stratum (x0: x rational, values)
         init = g[d](x0) if x0 is not None else g[d] % phi
         if init == 0:
             if d == 0:
@@ -478,19 +496,21 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
     return result
 
 
-def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
-    """The general route: every applying set, exact factorisation, exact multiplicities."""
+def _solve_exact(params: tuple, cls: Classification, rows=None) -> SolveResult:
+    """The general route: every applying set, exact factorisation, exact multiplicities.  ``rows``: the
+    classification's :attr:`~p3p_classify.engine.classify.Classification.triangular_sets`, if at hand."""
     values = cls.values if isinstance(cls.values, ConditionValues) else None
-    quick = _vertical_curve(params, cls, values)
-    if quick is not None:
-        return quick
+    if not _LINE_SETS.isdisjoint(cls.sets):
+        quick = _vertical_curve(params, cls, values)
+        if quick is not None:
+            return quick
     collected, infinite = [], False
     found: dict = {}
-    for ts in cls.triangular_sets:
+    for ts in rows if rows is not None else cls.triangular_sets:
         pts, curve = _solve_set(ts, params, values, found)
         collected.append(pts)
         infinite |= curve
-    points = _merge(collected)
+    points = collected[0] if len(collected) == 1 else _merge(collected)     # (one set's points are distinct)
     result = SolveResult(params, cls, points, infinite)
     if infinite:
         P1, P2 = es_mpolys(params)
@@ -534,22 +554,24 @@ def solve_point(params: tuple, verify: bool | str = False, fast_path: bool = Tru
     ``result.route`` says which route answered.
     """
     cls = classify_point(params)
-    if not cls.sets:
+    sets = cls.sets
+    if not sets:
         raise InternalError(f"no triangular set applies at {params}: the table is incomplete")
-    values = cls.values if isinstance(cls.values, ConditionValues) else None
-    result = _solve_fast(params, cls) if fast_path and values is not None and cls.sets == [MAIN_BRANCH] else None
+    rows = cls.triangular_sets
+    values = cls.values       # (the classifier's ConditionValues)
+    result = _solve_fast(params, cls) if fast_path and len(sets) == 1 and sets[0] == MAIN_BRANCH else None
     if result is None:
-        result = _solve_exact(params, cls)
+        result = _solve_exact(params, cls, rows)
     result.realizable = realizability(params, values, has_physical_solution=result.has_physical_solution)
 
     def count(ts):
         pts = result._points
         if pts is None:
-            if cls.sets == [ts.name]:
+            if len(sets) == 1:
                 return result.n_complex      # every solution belongs to the only set
             pts = result.points
         return sum(1 for pt in pts if ts.name in pt.sets) if pts else 0
-    result.table1, messages = table1_check(cls.triangular_sets, count, params)
+    result.table1, messages = table1_check(rows, count, params)
     for msg in messages:
         result.warnings.append(msg)
         _warnings.warn(msg, RuntimeWarning, stacklevel=2)

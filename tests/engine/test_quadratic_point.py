@@ -2,7 +2,7 @@
 answer as the point whose y is isolated at once."""
 import random
 
-from flint import fmpq, fmpq_poly, fmpz_poly
+from flint import fmpq_poly, fmpz_poly
 
 from p3p_classify.engine import solve as _solve
 from p3p_classify.engine.points import Point, QuadraticPoint
