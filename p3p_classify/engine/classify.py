@@ -214,19 +214,30 @@ def _evaluator_for(zero: tuple):
 
 
 _DECIDED: dict = {}       # bytes(is each condition nonzero) -> _decide's answer (a few hundred patterns at most)
+_NONE_VANISH: list = []   # [_decide's answer where no condition vanishes] (the generic point's; a C-level `0 in`
+                          # test finds it, no key to build)
+_EVALUATORS: dict = {}    # zero parameter positions -> _evaluator_for's code (32 at most)
 
 
 def classify_point(params: tuple) -> Classification:
     """:func:`classify` for parameters already read as a tuple of fmpq."""
-    ev = condition_evaluator()
+    ev = _EVALUATOR or condition_evaluator()
     den, V, zp = parameter_integers(params)
-    ints = _evaluator_for(zp)(*V, den)
-    key = bytes(map(bool, ints))
-    decided = _DECIDED.get(key)
-    if decided is None:
-        if len(_DECIDED) >= 4096:
-            _DECIDED.clear()
-        decided = _DECIDED[key] = _decide(frozenset(n for n, v in zip(ev.names, ints) if v == 0))
+    fn = _EVALUATORS.get(zp)
+    if fn is None:
+        fn = _EVALUATORS[zp] = _evaluator_for(zp)
+    ints = fn(*V, den)
+    if 0 not in ints and _NONE_VANISH:
+        decided = _NONE_VANISH[0]
+    else:
+        key = bytes(map(bool, ints))
+        decided = _DECIDED.get(key)
+        if decided is None:
+            if len(_DECIDED) >= 4096:
+                _DECIDED.clear()
+            decided = _DECIDED[key] = _decide(frozenset(n for n, v in zip(ev.names, ints) if v == 0))
+            if not _NONE_VANISH and 0 not in ints:
+                _NONE_VANISH.append(decided)
     sets, components, vanishing, reasons = decided
     return Classification(params, ConditionValues(den, ints, ev), list(sets), list(components), list(vanishing),
                           dict(reasons))

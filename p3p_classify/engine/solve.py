@@ -55,6 +55,12 @@ class SolveResult:
       ``triangular_sets`` and ``vanishing``.
     """
 
+    # defaults read from the class until set on the instance (fewer stores per result)
+    verification = None                     # the report of solve(..., verify="msolve")
+    _solutions = None
+    _real_found = None                      # the real ones among _points, once found
+    _sorted = False                         # real_points are in ascending x with distinct x
+
     def __init__(self, params: tuple, classification: Classification, points=None, infinite: bool = False,
                  real_points=None, n_complex=None, complete=None, route: str = EXACT_ROUTE):
         self.params = params
@@ -69,10 +75,6 @@ class SolveResult:
         self.table1: list = []
         self.warnings: list = []
         self.route = route
-        self.verification = None            # the report of solve(..., verify="msolve")
-        self._solutions = None
-        self._real_found = None             # the real ones among _points, once found
-        self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
     def points(self) -> list:
@@ -329,7 +331,7 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
         factors, x0 = factor_over_q(f), None
     if found is not None and is_es_resultant(fx):
         found["resultant"] = factors
-    if gy != FREE:
+    if gy != FREE and equivalent_y_equation(fx, gy) is not None:
         cheaper = _cheaper_y(ts, params, values, factors)
         if cheaper is not None:
             return cheaper, False
