@@ -79,7 +79,8 @@ def is_physical(pt, r) -> bool:
         h = pt.y_of_x
         if h is not None:                           # a rational solution: the values themselves (v only
             y = h(x)                                # matters once x, y > 0, as in ball_physical)
-            return physical_verdict((x > 0, y > 0, v_value(x, y, fmpq(r)) > 0 if x > 0 and y > 0 else None))
+            xp, yp = x > 0, y > 0
+            return physical_verdict((xp, yp, v_value(x, y, fmpq(r)) > 0 if xp and yp else None))
         if x <= 0:                                  # x rational and not positive: no balls needed
             return False
         with precision(BASE_PREC):                 # x exact, y's ball (rigorous) first
