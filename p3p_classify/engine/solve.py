@@ -110,42 +110,49 @@ class SolveResult:
             return self._n_complex
         return len(self.points)
 
-    @property
-    def real_solutions(self):
-        """The real isolated solutions."""
+    def _real_list(self) -> list:
+        """The real isolated solutions: the kept list itself (callers copy it before handing it out)."""
         if self._real is not None:
-            return list(self._real)
+            return self._real
         found = self._real_found
         if found is None:
             found = self._real_found = [pt for pt in self.points if pt.is_real]
-        return list(found)
+        return found
+
+    @property
+    def real_solutions(self):
+        """The real isolated solutions."""
+        return list(self._real_list())
 
     @property
     def n_real(self) -> int:
         """The number of distinct real isolated solutions."""
-        return len(self._real) if self._real is not None else len(self.real_solutions)
+        return len(self._real_list())
 
     @property
     def solutions(self):
         """Isolated physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
+        return list(self._solution_list())
+
+    def _solution_list(self) -> list:
+        """:attr:`solutions`, the kept list itself (computed once)."""
         if self._solutions is None:
             if self._real is not None and self._sorted:
                 # certified fast path: real roots come with disjoint enclosures in ascending x
                 self._solutions = [pt for pt in self._real if pt.physical]
             else:
                 r = self.params[2]
-                found = [pt for pt in self.real_solutions if is_physical(pt, r)]
+                real = self._real_list()
+                found = [pt for pt in real if is_physical(pt, r)]
                 if len(found) > 1:
                     found.sort(key=_sort_key)
                 self._solutions = found
-        return list(self._solutions)
+        return self._solutions
 
     @property
     def has_physical_solution(self) -> bool:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
-        if self._solutions is None:
-            _ = self.solutions          # (computed once and kept)
-        if self._solutions:
+        if self._solution_list():
             return True
         for c in self.curves:
             if c.physical:

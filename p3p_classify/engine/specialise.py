@@ -152,7 +152,7 @@ def parameter_integers(params):
         den = _lcm(d0, d1, d2, d3, d4)
         ints = (int(v0.p) * (den // d0), int(v1.p) * (den // d1), int(v2.p) * (den // d2), int(v3.p) * (den // d3),
                 int(v4.p) * (den // d4))
-    got = (den, ints, _ZERO_POSITIONS[bytes(map(bool, ints))])
+    got = (den, ints, _ZERO_POSITIONS[bytes(map(bool, ints))] if 0 in ints else ())
     _LAST_POINT[0] = (params, got)
     return got
 

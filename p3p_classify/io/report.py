@@ -46,7 +46,7 @@ def result_to_dict(res, digits: int = 30, exact: bool = False) -> dict:
             s["exact"] = {"x": exact_form(pt.x), "y": exact_form(pt.y)}
         sols.append(s)
     return {
-        "components": list(res.components),
+        "components": list(res.components),         # (copies: the record shares no list with the result)
         "triangular_sets": list(res.triangular_sets),
         "n_complex": res.n_complex,
         "n_real": res.n_real,
