@@ -370,9 +370,10 @@ def conic_at(name: str, params) -> tuple:
         def index(i, j):
             return start[j] + i if j < len(widths) and i < widths[j] else None
         where = [index(i, j) for i, j in ((2, 0), (1, 1), (0, 2), (1, 0), (0, 1), (0, 0))]
-        pad = sum(widths)       # a missing coefficient reads the 0 appended after the values
-        got = _CONICS[name] = itemgetter(*(pad if k is None else k for k in where))
-    return got(coefficients_at(name, params) + (0,))
+        pad = sum(widths)       # a missing coefficient reads the 0 appended after the values (if any is missing)
+        got = _CONICS[name] = (itemgetter(*(pad if k is None else k for k in where)), None in where)
+    pick, padded = got
+    return pick(coefficients_at(name, params) + (0,) if padded else coefficients_at(name, params))
 
 
 _INTEGER_CONICS: dict = {}      # (name, the parameters that are 0) -> compiled code (per stratum: at most 64)
