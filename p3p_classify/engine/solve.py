@@ -327,11 +327,10 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     if fx == FREE:
         return [], True
     f = univariate_multiple_at(fx, params, values)          # (only its roots and factors matter)
-    if f == 0:
-        return [], True
-    if f.degree() <= 0:
-        return [], False
-    if f.degree() == 1:                     # a line is irreducible; its root at hand
+    deg = f.degree()
+    if deg <= 0:
+        return [], deg < 0                  # f = 0 (degree -1): a curve; a nonzero constant: no point
+    if deg == 1:                            # a line is irreducible; its root at hand
         factor, x0 = _line(f)
         factors = [(factor, 1)]
     else:
