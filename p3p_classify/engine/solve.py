@@ -425,8 +425,8 @@ def _merge(groups: list[list[Point]]) -> list[Point]:
 #: the sets [f(x), FREE] (each root of f a vertical line of solutions)
 _LINE_SETS = frozenset(n for n, ts in TABLE_BY_NAME.items() if ts.chain[1] == FREE and ts.chain[0] != FREE)
 
-#: (numerator, denominator) of c -> the Curve x - c (whether a vertical line has a physical point depends on c
-#: only: x = c > 0, then y > 0 large makes v > 0); immutable, shared
+#: (numerator, denominator) of -c -> (the Curve x - c, its warning) (whether a vertical line has a physical point
+#: depends on c only: x = c > 0, then y > 0 large makes v > 0); immutable, shared
 _VERTICAL: dict = {}
 
 
@@ -490,17 +490,19 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
             return None
     elif b1 * g2 - B * g1 + n * det:
         return None
-    curve = _VERTICAL.get(m)
-    if curve is None:
+    got = _VERTICAL.get(m)
+    if got is None:
         if len(_VERTICAL) >= 256:
             _VERTICAL.clear()
         cn = -n                                 # c = cn / d
         line = _XY.from_dict({(1, 0): 1, (0, 0): fmpq(n, d)} if n else {(1, 0): 1})
-        curve = _VERTICAL[m] = Curve(line, line_is_physical(d, 0, -cn, params[2]))
+        curve = Curve(line, line_is_physical(d, 0, -cn, params[2]))
+        got = _VERTICAL[m] = (curve, "infinitely many solutions: p1 and p2 share the curve(s) " + curve)
+    curve, message = got
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
     result.curves = [curve]
-    result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + curve)
+    result.warnings.append(message)
     return result
 
 
