@@ -10,9 +10,8 @@ from __future__ import annotations
 
 import warnings as _warnings
 from functools import cmp_to_key
-from math import gcd as _gcd
 
-from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly, fmpz_poly
+from flint import acb, arb, fmpq, fmpq_mpoly_ctx, fmpq_poly
 
 from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, ConditionValues, classify_point
 from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
@@ -305,18 +304,6 @@ def _resultant_x(phi: fmpq_poly, coeffs) -> fmpq_poly:
     return fmpq_poly(dense)
 
 
-def _line(f) -> tuple:
-    """(primitive(f), its root) for a polynomial f of degree 1 (fmpz_poly or fmpq_poly), from integers."""
-    if not isinstance(f, fmpz_poly):
-        f = f.numer()
-    f0, f1 = int(f[0]), int(f[1])
-    g = _gcd(f0, f1)
-    if f1 < 0:
-        g = -g
-    f0, f1 = f0 // g, f1 // g
-    return fmpz_poly([f0, f1]), fmpq(-f0, f1)
-
-
 def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list[Point], bool]:
     """Zero(TS/T) for one set at one point: (isolated points, whether the set is a curve).
 
@@ -331,8 +318,8 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     if deg <= 0:
         return [], deg < 0                  # f = 0 (degree -1): a curve; a nonzero constant: no point
     if deg == 1:                            # a line is irreducible; its root at hand
-        factor, x0 = _line(f)
-        factors = [(factor, 1)]
+        factor = primitive(f)
+        factors, x0 = [(factor, 1)], fmpq(-factor[0], factor[1])
     else:
         factors, x0 = factor_over_q(f), None
     if found is not None and is_es_resultant(fx):
