@@ -69,7 +69,7 @@ def is_physical(pt, r) -> bool:
 
     A certified point that already knows its verdict (``pt.physical``) answers at once.
     """
-    known = getattr(pt, "physical", None)
+    known = pt.physical
     if known is not None:
         return known
     if not pt.is_real:
@@ -79,11 +79,12 @@ def is_physical(pt, r) -> bool:
         h = pt.y_of_x
         if h is not None:                           # a rational solution: the values themselves (v only
             y = h(x)                                # matters once x, y > 0, as in ball_physical)
-            return physical_verdict((x > 0, y > 0, v_value(x, y, fmpq(r)) > 0 if x > 0 and y > 0 else None))
+            xp, yp = x > 0, y > 0
+            return physical_verdict((xp, yp, v_value(x, y, fmpq(r)) > 0 if xp and yp else None))
         if x <= 0:                                  # x rational and not positive: no balls needed
             return False
         with precision(BASE_PREC):                 # x exact, y's ball (rigorous) first
-            known = ball_physical(arb(x), pt.y.ball(BASE_PREC).real, arb(r))
+            known = ball_physical(arb(x), pt.y_ball(BASE_PREC).real, arb(r))
     else:
         xb, yb = pt.balls(BASE_PREC)               # balls first (rigorous), exact signs where they do not decide
         with precision(BASE_PREC):

@@ -17,8 +17,8 @@ from p3p_classify.engine.classify import TABLE_BY_NAME, Classification, Conditio
 from p3p_classify.engine.fast_path import MAIN_BRANCH, certified_main_branch
 from p3p_classify.engine.multiplicity import intersection_multiplicities, isolated_multiplicities
 from p3p_classify.engine.physical import curve_is_physical, is_physical, line_is_physical, realizability, table1_check
-from p3p_classify.engine.points import CertifiedPoint, Curve, Point
-from p3p_classify.engine.specialise import (conic_at, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
+from p3p_classify.engine.points import CertifiedPoint, Curve, Point, QuadraticPoint
+from p3p_classify.engine.specialise import (conic_integers, equivalent_y_equation, es_mpolys, in_y_at, is_es_resultant,
                                             univariate_at, univariate_multiple_at)
 from p3p_classify.errors import InputError, InternalError
 from p3p_classify.exact.algebraic import compare_real, eval_q, factor_over_q, primitive, roots_of_irreducible, select_root
@@ -54,6 +54,12 @@ class SolveResult:
       ``triangular_sets`` and ``vanishing``.
     """
 
+    # defaults read from the class until set on the instance (fewer stores per result)
+    verification = None                     # the report of solve(..., verify="msolve")
+    _solutions = None
+    _real_found = None                      # the real ones among _points, once found
+    _sorted = False                         # real_points are in ascending x with distinct x
+
     def __init__(self, params: tuple, classification: Classification, points=None, infinite: bool = False,
                  real_points=None, n_complex=None, complete=None, route: str = EXACT_ROUTE):
         self.params = params
@@ -68,10 +74,6 @@ class SolveResult:
         self.table1: list = []
         self.warnings: list = []
         self.route = route
-        self.verification = None            # the report of solve(..., verify="msolve")
-        self._solutions = None
-        self._real_found = None             # the real ones among _points, once found
-        self._sorted = False                # real_points are in ascending x with distinct x
 
     @property
     def points(self) -> list:
@@ -107,42 +109,49 @@ class SolveResult:
             return self._n_complex
         return len(self.points)
 
-    @property
-    def real_solutions(self):
-        """The real isolated solutions."""
+    def _real_list(self) -> list:
+        """The real isolated solutions: the kept list itself (callers copy it before handing it out)."""
         if self._real is not None:
-            return list(self._real)
+            return self._real
         found = self._real_found
         if found is None:
             found = self._real_found = [pt for pt in self.points if pt.is_real]
-        return list(found)
+        return found
+
+    @property
+    def real_solutions(self):
+        """The real isolated solutions."""
+        return list(self._real_list())
 
     @property
     def n_real(self) -> int:
         """The number of distinct real isolated solutions."""
-        return len(self._real) if self._real is not None else len(self.real_solutions)
+        return len(self._real_list())
 
     @property
     def solutions(self):
         """Isolated physical solutions: real, x > 0, y > 0, v = x^2 + y^2 - r x y > 0; sorted by x then y."""
+        return list(self._solution_list())
+
+    def _solution_list(self) -> list:
+        """:attr:`solutions`, the kept list itself (computed once)."""
         if self._solutions is None:
             if self._real is not None and self._sorted:
                 # certified fast path: real roots come with disjoint enclosures in ascending x
                 self._solutions = [pt for pt in self._real if pt.physical]
             else:
                 r = self.params[2]
-                found = [pt for pt in self.real_solutions if is_physical(pt, r)]
+                real = self._real_list()
+                found = [pt for pt in real if is_physical(pt, r)]
                 if len(found) > 1:
                     found.sort(key=_sort_key)
                 self._solutions = found
-        return list(self._solutions)
+        return self._solutions
 
     @property
     def has_physical_solution(self) -> bool:
         """An isolated physical solution exists, or a curve of solutions has a physical point."""
-        if self._solutions is None:
-            _ = self.solutions          # (computed once and kept)
-        if self._solutions:
+        if self._solution_list():
             return True
         for c in self.curves:
             if c.physical:
@@ -241,8 +250,9 @@ class _QuadraticFibre:
         """x rational (phi linear): psi is c2 y^2 + c1 y + c0 over Q, up to a constant.  Both y rational (the
         discriminant, nonzero here, a rational square): y = h(x) with h constant.  Otherwise psi is irreducible
         over Q and its two roots are told apart exactly: the +sqrt(disc) candidate is the larger real root when
-        c2 > 0 (the smaller when c2 < 0), or the non-real root whose imaginary part has the sign of c2 (read off
-        an isolating ball; None where the ball does not show it)."""
+        c2 > 0 (the smaller when c2 < 0: a :class:`~p3p_classify.engine.points.QuadraticPoint`, whose y is isolated
+        only when asked for), or the non-real root whose imaginary part has the sign of c2 (read off an isolating
+        ball; None where the ball does not show it)."""
         c2, c1, phi = self.c2[0], self.c1[0], self.phi
         disc = self.disc[0]
         root = rational_sqrt(disc)
@@ -250,16 +260,15 @@ class _QuadraticFibre:
             return [Point(x, phi, y_of_x=fmpq_poly([(s - c1) / (2 * c2)]), sets=sets) for s in (root, -root)]
         psi = primitive(fmpq_poly([self.c0[0], c1, c2]))
         self._psi_factors = [psi]
-        low, high = roots_of_irreducible(psi)
-        if disc > 0:                                         # real: ascending from the isolation
-            plus, minus = (high, low) if c2 > 0 else (low, high)
-        else:
-            up = [z for z in (low, high) if z.current_ball().imag > 0]
-            if len(up) != 1:
-                return None
-            plus = up[0] if c2 > 0 else (low if up[0] is high else high)
-            minus = high if plus is low else low
         quadratic = (self.c2, self.c1, self.c0)
+        if disc > 0:                # real: y is psi's larger root (c2 > 0) or smaller one, isolated when asked for
+            return [QuadraticPoint(x, phi, quadratic, psi, upper, sets=sets) for upper in (c2 > 0, not c2 > 0)]
+        low, high = roots_of_irreducible(psi)
+        up = [z for z in (low, high) if z.current_ball().imag > 0]
+        if len(up) != 1:
+            return None
+        plus = up[0] if c2 > 0 else (low if up[0] is high else high)
+        minus = high if plus is low else low
         return [Point(x, phi, quadratic=quadratic, y=y, sets=sets) for y in (plus, minus)]
 
 
@@ -305,27 +314,31 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     if fx == FREE:
         return [], True
     f = univariate_multiple_at(fx, params, values)          # (only its roots and factors matter)
-    if f == 0:
-        return [], True
-    if f.degree() <= 0:
-        return [], False
-    factors = [(primitive(f), 1)] if f.degree() == 1 else factor_over_q(f)     # a line is irreducible
+    deg = f.degree()
+    if deg <= 0:
+        return [], deg < 0                  # f = 0 (degree -1): a curve; a nonzero constant: no point
+    if deg == 1:                            # a line is irreducible; its root at hand
+        factor = primitive(f)
+        factors, x0 = [(factor, 1)], fmpq(-factor[0], factor[1])
+    else:
+        factors, x0 = factor_over_q(f), None
     if found is not None and is_es_resultant(fx):
         found["resultant"] = factors
-    if gy != FREE:
+    if gy != FREE and equivalent_y_equation(fx, gy) is not None:
         cheaper = _cheaper_y(ts, params, values, factors)
         if cheaper is not None:
             return cheaper, False
     points = []
     curve = False
     g = in_y_at(gy, params) if gy != FREE else None
+    root = x0                   # the root of a linear f, else None
     for factor, _ in factors:
         if g is None:
             curve = True
             continue
+        x0 = root if root is not None else fmpq(-factor[0], factor[1]) if factor.degree() == 1 else None
         phi = fmpq_poly(factor)
-        d = len(g) - 1          # y-degree of the set's polynomial on this stratum
-        x0 = -phi[0] / phi[1] if phi.degree() == 1 else None      # x rational: values, not remainders
+        d = len(g) - 1          # y-degree of the set's polynomial on this stratum (x0: x rational, values)
         init = g[d](x0) if x0 is not None else g[d] % phi
         if init == 0:
             if d == 0:
@@ -399,25 +412,24 @@ def _merge(groups: list[list[Point]]) -> list[Point]:
 #: the sets [f(x), FREE] (each root of f a vertical line of solutions)
 _LINE_SETS = frozenset(n for n, ts in TABLE_BY_NAME.items() if ts.chain[1] == FREE and ts.chain[0] != FREE)
 
-#: c -> the Curve x - c (whether a vertical line has a physical point depends on c only: x = c > 0, then
-#: y > 0 large makes v > 0); immutable, shared
+#: (numerator, denominator) of -c -> (the Curve x - c, its warning) (whether a vertical line has a physical point
+#: depends on c only: x = c > 0, then y > 0 large makes v > 0); immutable, shared
 _VERTICAL: dict = {}
-_LAST_VERTICAL: list = [(None, None)]    # [(c, its Curve)]: the last line's, reused (one reference, read and
-                                         # replaced at once; an fmpq compares cheaper than it hashes)
 
 
 def _fixed_root(name: str):
-    """-c for a line set whose f = f1 x + f0 is free of the parameters (c = -f0 / f1 then fixed: read once,
-    exactly); None otherwise (f is specialised at each point)."""
+    """(n, d), d > 0, with -c = n / d for a line set whose f = f1 x + f0 is free of the parameters (c = -f0 / f1
+    then fixed: read once, exactly); None otherwise (f is specialised at each point)."""
     from p3p_classify.table.text import flint_namespace
     P = flint_namespace()[name]
     if any(P.degrees()[:len(PARAMETERS)]) or P.degrees()[len(PARAMETERS)] != 1:
         return None
     f = univariate_at(name, tuple(fmpq(0) for _ in PARAMETERS))
-    return f[0] / f[1]
+    m = f[0] / f[1]
+    return int(m.p), int(m.q)
 
 
-#: line set -> (its f's name, -c when f is free of the parameters, else None)
+#: line set -> (its f's name, -c as (n, d) when f is free of the parameters, else None)
 _LINE_ROOTS = {n: (TABLE_BY_NAME[n].chain[0], _fixed_root(TABLE_BY_NAME[n].chain[0])) for n in sorted(_LINE_SETS)}
 
 
@@ -431,7 +443,11 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
     the line: none when the lines H1, H2 are parallel and distinct, or cross on x = c.  (Equal lines
     would make p1, p2 proportional: left to the general route, as is an isolated point, whose sets
     the walk names.)  The gcd of p1, p2 is then x - c (monic, as flint's gcd and factorisation give it).
-    (Written with m = -c: fewer fmpq operations.)
+
+    All in integers: with m = -c = n / d (d > 0) and each conic's coefficients times a positive integer
+    (:func:`~p3p_classify.engine.specialise.conic_integers`; every test is homogeneous in each conic's
+    coefficients), the tests read d E = n B, d^2 F = n g and so on, g = d D - n A being d times the
+    cofactor's constant D - m A.
     """
     for name in cls.sets:
         if name in _LINE_SETS:
@@ -443,56 +459,55 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         f = univariate_multiple_at(fname, params, values)
         if f.degree() != 1:
             return None
-        m = fmpq(f[0]) / fmpq(f[1])
-    lines = []
-    for name in ("p1", "p2"):
-        A, B, C, D, E, F = conic_at(name, params)
-        if C:
-            return None
-        gamma = D - m * A
-        if E != m * B or F != m * gamma:
-            return None
-        lines.append((A, B, gamma))
-    (a1, b1, g1), (a2, b2, g2) = lines
-    det = a1 * b2 - a2 * b1
-    if not det:
-        if a1 * g2 == a2 * g1 and b1 * g2 == b2 * g1:
-            return None
-    elif b1 * g2 - b2 * g1 + m * det:
+        q = fmpq(f[0]) / fmpq(f[1])
+        m = (int(q.p), int(q.q))
+    n, d = m
+    A, B, C, D, E, F = conic_integers("p1", params)
+    g1 = d * D - n * A
+    if C or d * E != n * B or d * d * F != n * g1:
         return None
-    last = _LAST_VERTICAL[0]
-    if last[0] is not None and last[0] == m:
-        curve = last[1]
-    else:
-        c = -m
-        key = (int(c.p), int(c.q))              # (hashing an fmpq is dear)
-        curve = _VERTICAL.get(key)
-        if curve is None:
-            if len(_VERTICAL) >= 256:
-                _VERTICAL.clear()
-            line = _XY.from_dict({(1, 0): 1, (0, 0): -c} if c != 0 else {(1, 0): 1})
-            curve = _VERTICAL[key] = Curve(line, line_is_physical(key[1], 0, -key[0], params[2]))
-        _LAST_VERTICAL[0] = (m, curve)
+    a1, b1 = A, B
+    A, B, C, D, E, F = conic_integers("p2", params)
+    g2 = d * D - n * A
+    if C or d * E != n * B or d * d * F != n * g2:
+        return None
+    det = a1 * B - A * b1
+    if not det:
+        if a1 * g2 == A * g1 and b1 * g2 == B * g1:
+            return None
+    elif b1 * g2 - B * g1 + n * det:
+        return None
+    got = _VERTICAL.get(m)
+    if got is None:
+        if len(_VERTICAL) >= 256:
+            _VERTICAL.clear()
+        cn = -n                                 # c = cn / d
+        line = _XY.from_dict({(1, 0): 1, (0, 0): fmpq(n, d)} if n else {(1, 0): 1})
+        curve = Curve(line, line_is_physical(d, 0, -cn, params[2]))
+        got = _VERTICAL[m] = (curve, "infinitely many solutions: p1 and p2 share the curve(s) " + curve)
+    curve, message = got
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
     result.curves = [curve]
-    result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + curve)
+    result.warnings.append(message)
     return result
 
 
-def _solve_exact(params: tuple, cls: Classification) -> SolveResult:
-    """The general route: every applying set, exact factorisation, exact multiplicities."""
+def _solve_exact(params: tuple, cls: Classification, rows=None) -> SolveResult:
+    """The general route: every applying set, exact factorisation, exact multiplicities.  ``rows``: the
+    classification's :attr:`~p3p_classify.engine.classify.Classification.triangular_sets`, if at hand."""
     values = cls.values if isinstance(cls.values, ConditionValues) else None
-    quick = _vertical_curve(params, cls, values)
-    if quick is not None:
-        return quick
+    if not _LINE_SETS.isdisjoint(cls.sets):
+        quick = _vertical_curve(params, cls, values)
+        if quick is not None:
+            return quick
     collected, infinite = [], False
     found: dict = {}
-    for ts in cls.triangular_sets:
+    for ts in rows if rows is not None else cls.triangular_sets:
         pts, curve = _solve_set(ts, params, values, found)
         collected.append(pts)
         infinite |= curve
-    points = _merge(collected)
+    points = collected[0] if len(collected) == 1 else _merge(collected)     # (one set's points are distinct)
     result = SolveResult(params, cls, points, infinite)
     if infinite:
         P1, P2 = es_mpolys(params)
@@ -536,22 +551,24 @@ def solve_point(params: tuple, verify: bool | str = False, fast_path: bool = Tru
     ``result.route`` says which route answered.
     """
     cls = classify_point(params)
-    if not cls.sets:
+    sets = cls.sets
+    if not sets:
         raise InternalError(f"no triangular set applies at {params}: the table is incomplete")
-    values = cls.values if isinstance(cls.values, ConditionValues) else None
-    result = _solve_fast(params, cls) if fast_path and values is not None and cls.sets == [MAIN_BRANCH] else None
+    rows = cls.triangular_sets
+    values = cls.values       # (the classifier's ConditionValues)
+    result = _solve_fast(params, cls) if fast_path and len(sets) == 1 and sets[0] == MAIN_BRANCH else None
     if result is None:
-        result = _solve_exact(params, cls)
+        result = _solve_exact(params, cls, rows)
     result.realizable = realizability(params, values, has_physical_solution=result.has_physical_solution)
 
     def count(ts):
         pts = result._points
         if pts is None:
-            if cls.sets == [ts.name]:
+            if len(sets) == 1:
                 return result.n_complex      # every solution belongs to the only set
             pts = result.points
         return sum(1 for pt in pts if ts.name in pt.sets) if pts else 0
-    result.table1, messages = table1_check(cls.triangular_sets, count, params)
+    result.table1, messages = table1_check(rows, count, params)
     for msg in messages:
         result.warnings.append(msg)
         _warnings.warn(msg, RuntimeWarning, stacklevel=2)
