@@ -1,7 +1,7 @@
 """Scale figures of the streaming runner and the engine, measured side by side in one run.
 
     python3 benchmarks/bench_scale.py [--batch 10000,100000] [--pose 1000,10000] [--workers 1,2]
-                                      [--dask 2] [--strata 3] [--repeat 5] [--height 1] [--quick]
+                                      [--dask 2] [--strata 20] [--repeat 5] [--height 1] [--quick]
                                       [--batch-only]
 
 (a size list of 0 skips that table: ``--batch 0 --pose 0 --height 0 --strata 20`` prints the strata only;
@@ -32,6 +32,7 @@ ones, cycled with distinct ids: the engine caches nothing per point, only per st
 from __future__ import annotations
 
 import argparse
+import filecmp
 import json
 import math
 import os
@@ -64,7 +65,14 @@ t = time.perf_counter()
 code = main(sys.argv[1:])
 wall = time.perf_counter() - t
 me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
-print(json.dumps({"code": code, "wall": wall, "rss_kb": me.ru_maxrss,
+# the peak RSS of this process's own address space: Linux keeps ru_maxrss across exec, so it would also count
+# the bench process the child was forked from; VmHWM belongs to the new address space
+try:
+    with open("/proc/self/status") as fh:
+        rss_kb = next(int(line.split()[1]) for line in fh if line.startswith("VmHWM:"))
+except (OSError, StopIteration):
+    rss_kb = me.ru_maxrss
+print(json.dumps({"code": code, "wall": wall, "rss_kb": rss_kb,
                   "cpu": me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime}), file=sys.stderr)
 """
 
@@ -130,7 +138,7 @@ def runner_table(command: str, unique: list[str], sizes, workers, tmp: str) -> N
                 print(f"{n:>9} {w:>7} {lane:>8} {cpu[lane] * 1e6:>11.0f} {1 / cpu[lane]:>11.0f} "
                       f"{(n - 64) / wall:>9.0f} {m['rss_kb'] / 1024:>7.1f}MB")
             if len(lanes) == 2:
-                same = open(outs["lane"], "rb").read() == open(outs["general"], "rb").read()
+                same = filecmp.cmp(outs["lane"], outs["general"], shallow=False)     # (in blocks: this process stays small)
                 print(f"{'':>17} fast lane: {cpu['general'] / cpu['lane']:.2f}x the general path's lines per "
                       f"CPU-second; same bytes: {'yes' if same else 'NO'}")
 
@@ -145,7 +153,7 @@ def dask_table(command: str, unique: list[str], n: int, k: int, tmp: str) -> Non
     except (ValueError, IndexError):
         print(f"\n{command} --scheduler local:{k}: did not run (is dask.distributed installed?)")
         return
-    same = open(local_out, "rb").read() == open(dask_out, "rb").read()
+    same = filecmp.cmp(local_out, dask_out, shallow=False)
     print(f"\n{command}, {n} lines: --workers {k} {local['wall']:.1f} s wall; --scheduler local:{k} "
           f"{dask['wall']:.1f} s wall (cluster start included); same bytes: {'yes' if same else 'NO'}")
 
@@ -249,7 +257,7 @@ def main(argv=None) -> None:
     ap.add_argument("--pose", default="1000,10000", help="pose-batch input sizes (lines)")
     ap.add_argument("--workers", default="1,2", help="--workers values")
     ap.add_argument("--dask", type=int, default=2, help="LocalCluster workers for the dask comparison (0: skip)")
-    ap.add_argument("--strata", type=int, default=3, help="points per stratum (0: skip)")
+    ap.add_argument("--strata", type=int, default=20, help="points per stratum (0: skip)")
     ap.add_argument("--repeat", type=int, default=5, help="runs per point in the strata table (the least counts)")
     ap.add_argument("--height", type=int, default=1, help="the height and digits figures (0: skip)")
     ap.add_argument("--seed", type=int, default=1)
