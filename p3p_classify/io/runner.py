@@ -109,6 +109,9 @@ class _InProcess:
     def close(self, cancel: bool = False) -> None:
         pass
 
+    def kill(self) -> None:
+        pass
+
 
 class _Processes:
     """K worker processes forked from this (warm) process; a dead worker breaks the whole pool,
@@ -142,6 +145,12 @@ class _Processes:
     def close(self, cancel: bool = False) -> None:
         # on an interrupt: drop the queued chunks, let each worker finish the one it is on
         self.pool.shutdown(wait=True, cancel_futures=cancel)
+
+    def kill(self) -> None:
+        """Stop the workers at once (a second Ctrl-C while they finish their chunks).  concurrent.futures
+        has no public call for it before Python 3.14 (terminate_workers); the pool then shuts down as broken."""
+        for process in list((getattr(self.pool, "_processes", None) or {}).values()):
+            process.terminate()
 
 
 class _Dask:
@@ -185,6 +194,9 @@ class _Dask:
         self.client.close()
         if self.cluster is not None:
             self.cluster.close()
+
+    def kill(self) -> None:
+        pass                        # closing the client stops its work; a cluster's workers are not ours
 
 
 def backend(scheduler: str | None = None, workers: int = 1, warm=lambda: None):
@@ -401,8 +413,30 @@ def _close(dst) -> None:
             pass
 
 
-def _on_sigterm(signum, _frame):
-    raise Interrupted(signum)
+class _Signals:
+    """Ctrl-C and SIGTERM during a run: the first raises (KeyboardInterrupt, or :class:`Interrupted` for
+    SIGTERM) so that the clean-up runs; any later one raises nothing -- an exception inside the clean-up (the
+    pool's shutdown) would leave it half closed and the parent waiting on a worker for ever -- and kills the
+    workers instead, so that the clean-up and the summary line finish at once."""
+
+    def __init__(self):
+        self.where = None           # the backend, once there is one
+        self.first = None           # the first signal's number
+        try:
+            self.saved = [(s, signal.signal(s, self._handle)) for s in (signal.SIGINT, signal.SIGTERM)]
+        except ValueError:          # not the main thread: the signals keep their meaning
+            self.saved = []
+
+    def _handle(self, signum, _frame):
+        if self.first is None:
+            self.first = signum
+            raise KeyboardInterrupt() if signum == signal.SIGINT else Interrupted(signum)
+        if self.where is not None:
+            self.where.kill()
+
+    def restore(self) -> None:
+        for s, handler in self.saved:
+            signal.signal(s, handler)
 
 
 def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
@@ -427,10 +461,7 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
     show = progress == "always" or (progress == "auto" and sys.stderr.isatty())
     total = _count_lines(ns.input) if show and ns.input != "-" else None
     lines = _input_lines(src)
-    try:
-        previous_handler = signal.signal(signal.SIGTERM, _on_sigterm)
-    except ValueError:                    # not the main thread: SIGTERM keeps its meaning
-        previous_handler = None
+    signals = _Signals()
     where = dst = None
     skipped = errors = internal = done = 0
     try:
@@ -443,7 +474,7 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
         except OSError as e:
             print(f"error: cannot write {ns.output}: {e.strerror or e}", file=sys.stderr)
             return 1
-        where = backend(getattr(ns, "scheduler", None), getattr(ns, "workers", 1), warm)
+        where = signals.where = backend(getattr(ns, "scheduler", None), getattr(ns, "workers", 1), warm)
         done = skipped
         jobs = _chunks(lines, where.chunk, fn, extra, skipped)
         for text, failed in _stream(where, _run_chunk, jobs, _dead_chunk):
@@ -456,6 +487,7 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
         if dst is not sys.stdout:
             dst.close()                   # the final flush: a full disk shows here
     except BaseException as e:
+        signals.first = signals.first or -1     # from here on a signal only stops the workers
         if where is not None:
             where.close(cancel=True)
             where = None
@@ -463,6 +495,9 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
             print(file=sys.stderr)
         if dst is not None:
             _close(dst)                   # keep the (complete) lines written so far
+            if isinstance(e, KeyboardInterrupt) and dst is not sys.stdout:
+                # the lines on disk: an interrupt between a chunk's write and its count misses that chunk
+                done = _count_lines(ns.output) or done
         if isinstance(e, OSError) and not isinstance(e, BrokenPipeError):
             if dst is sys.stdout:
                 raise OSError(e.errno, f"cannot write to standard output: {e.strerror}") from None
@@ -482,8 +517,7 @@ def run(ns, fn, extra: tuple, label: str, warm=lambda: None) -> int:
             return INTERRUPTED[signum]
         raise
     finally:
-        if previous_handler is not None:
-            signal.signal(signal.SIGTERM, previous_handler)
+        signals.restore()
         if where is not None:
             where.close()
         if src is not sys.stdin.buffer:

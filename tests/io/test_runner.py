@@ -98,8 +98,9 @@ def batch_files(tmp_path_factory):
     return d
 
 
-def _interrupt(args, out, signum, env=None):
-    """Start ``p3p-classify ARGS``, signal it once some lines are in ``out``, return (status, stderr)."""
+def _interrupt(args, out, signum, env=None, then=None):
+    """Start ``p3p-classify ARGS``, signal it once some lines are in ``out`` (and at once again with ``then``),
+    return (status, stderr)."""
     proc = subprocess.Popen([sys.executable, "-m", "p3p_classify", *map(str, args)], stderr=subprocess.PIPE,
                             text=True, env=env)
     deadline = time.monotonic() + 120
@@ -108,6 +109,8 @@ def _interrupt(args, out, signum, env=None):
             break
         time.sleep(0.02)
     proc.send_signal(signum)
+    if then is not None:
+        proc.send_signal(then)
     _, err = proc.communicate(timeout=120)
     return proc.returncode, err
 
@@ -125,6 +128,22 @@ def test_an_interrupted_batch_resumes_to_the_same_bytes(batch_files, tmp_path, s
     assert again.returncode == 0, again.stderr
     assert f"({done} already in {out}, {6000 - done} new)" in again.stderr
     assert out.read_bytes() == (d / "full.jsonl").read_bytes()
+
+
+@pytest.mark.parametrize("first,second", [(signal.SIGINT, signal.SIGINT), (signal.SIGINT, signal.SIGTERM),
+                                          (signal.SIGTERM, signal.SIGINT)])
+def test_a_second_signal_during_the_clean_up_stops_the_workers_without_a_hang(batch_files, tmp_path, first, second):
+    # Ctrl-C pressed twice (or timeout's SIGTERM after it): one interrupts, the other only stops the workers;
+    # the summary still counts the lines on disk and the run resumes to the same bytes.  (Two signals that
+    # arrive together are handled in the order of their numbers, so either may be the interrupting one.)
+    d, out = batch_files, tmp_path / "out.jsonl"
+    code, err = _interrupt(["batch", d / "in.jsonl", "-o", out, "--workers", 2], out, first, then=second)
+    assert code in (130, 143), err
+    assert "Traceback" not in err and "Exception" not in err, err
+    done = int(err.split("interrupted after ")[1].split()[0])
+    assert out.read_bytes().count(b"\n") == done
+    again = run_cli("batch", d / "in.jsonl", "-o", out, "--workers", 2, "--resume")
+    assert again.returncode == 0 and out.read_bytes() == (d / "full.jsonl").read_bytes(), again.stderr
 
 
 def test_resume_cuts_a_partial_last_line_and_refuses_another_run_s_output(batch_files, tmp_path):
