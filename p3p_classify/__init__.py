@@ -42,10 +42,11 @@ from importlib import import_module
 from p3p_classify.engine.classify import Classification, classify
 from p3p_classify.engine.solve import SolveResult, solve
 from p3p_classify.errors import GeometryError, InputError, InternalError, P3PError, PrecisionError
+from p3p_classify.exact.rationals import set_max_input_digits
 
 __all__ = ["solve", "classify", "scene", "solve_scene", "SolveResult", "Classification", "Scene", "SceneResult",
            "Pose", "P3PError", "InputError", "GeometryError", "PrecisionError", "InternalError",
-           "dataset", "evaluate", "catalogue"]
+           "dataset", "evaluate", "catalogue", "set_max_input_digits"]
 __version__ = "0.1.0"
 
 _LAZY = {"scene": "p3p_classify.geometry.scenes", "Scene": "p3p_classify.geometry.scenes",

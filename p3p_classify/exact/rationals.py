@@ -7,9 +7,16 @@ Python ``float`` (read as the exact binary value it holds, so ``0.1`` is
 ``Rational`` and flint ``fmpz``/``fmpq``.
 
 Limits (each refused at once with a specific :class:`InputError`): a numerator or denominator,
-as written, of more than :data:`MAX_DIGITS` (1000) decimal digits -- so ``"1e-999"`` is read and
-``"1e-1000"`` is not; text with a digit separator (``"1_000"``) or non-ASCII digits; NaN and
-infinities.  Parsing is linear in the length of the text.
+as written, of more than :data:`MAX_DIGITS` (1000 by default) decimal digits -- so ``"1e-999"`` is
+read and ``"1e-1000"`` is not; text with a digit separator (``"1_000"``) or non-ASCII digits; NaN
+and infinities.  Parsing is linear in the length of the text.
+
+The digit limit protects a service from a line whose solve would take minutes (a point near a
+degenerate one with 3000-digit parameters, such as p, q, r = 1e-3000, 2e-3000, 3e-3000, took 32 s;
+generic 3000-digit points take milliseconds).  It is a setting, as CPython's own limit on the digits
+of an int is: :func:`set_max_input_digits` in a program, or the environment variable
+``P3P_CLASSIFY_MAX_INPUT_DIGITS`` for the command line and its worker processes (set it on dask workers
+too), read when the package is imported.
 
 >>> to_rational("-3/7")
 -3/7
@@ -24,7 +31,9 @@ p3p_classify.errors.InputError: zero denominator in '1/0'
 """
 from __future__ import annotations
 
+import os
 import re
+import warnings
 from decimal import Decimal, InvalidOperation
 from fractions import Fraction
 from numbers import Integral, Rational
@@ -33,22 +42,53 @@ from flint import fmpq, fmpz
 
 from p3p_classify.errors import InputError
 
-__all__ = ["InputError", "to_rational", "to_rationals", "rational_sqrt"]
+__all__ = ["InputError", "to_rational", "to_rationals", "rational_sqrt", "set_max_input_digits", "MAX_DIGITS",
+           "ENVIRONMENT_VARIABLE"]
 
 
 _FRACTION = re.compile(r"([+-]?[0-9]+)\s*/\s*([+-]?[0-9]+)", re.ASCII)
 _DECIMAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?", re.ASCII)
 
-#: The size limit of one input number: its numerator and its denominator, as written (before
-#: reduction), have at most this many decimal digits; so 1e-999 is accepted and 1e-1000
-#: (denominator 10^1000, 1001 digits) is refused.  Beyond it the solver's cost grows quickly
-#: (near-degenerate points with 1000-digit parameters take seconds, 3000 digits a minute).
-MAX_DIGITS = 1000
-#: Text longer than this (after stripping spaces) cannot be a number within the limit: refused
-#: before any parsing, so a megabyte of digits costs nothing.
-MAX_TEXT = 2 * MAX_DIGITS + 32
-_BOUND = fmpz(10) ** MAX_DIGITS     # |numerator| < _BOUND and denominator < _BOUND
-_LIMIT = f"the limit is {MAX_DIGITS} digits in the numerator and in the denominator"
+#: the environment variable that sets :data:`MAX_DIGITS` when the package is imported
+ENVIRONMENT_VARIABLE = "P3P_CLASSIFY_MAX_INPUT_DIGITS"
+DEFAULT_MAX_DIGITS = 1000
+
+
+def set_max_input_digits(digits: int) -> None:
+    """Set the size limit of one input number: its numerator and its denominator, as written (before
+    reduction), have at most ``digits`` decimal digits (default 1000: 1e-999 is read, 1e-1000 refused).
+
+    >>> set_max_input_digits(3000); to_rational("1e-2999") == fmpq(1, 10 ** 2999)
+    True
+    >>> set_max_input_digits(DEFAULT_MAX_DIGITS)
+    """
+    global MAX_DIGITS, MAX_TEXT, SMALL_HEIGHT, _BOUND, _LIMIT
+    if isinstance(digits, bool) or not isinstance(digits, int) or digits < 1:
+        raise InputError(f"the input digit limit must be a positive integer, got {digits!r}")
+    MAX_DIGITS = digits
+    # text longer than this (after stripping spaces) cannot be a number within the limit: refused before any
+    # parsing, so a megabyte of digits costs nothing
+    MAX_TEXT = 2 * digits + 32
+    # an fmpq of at most this height (bits) is within the limit (2^SMALL_HEIGHT <= 10^digits): callers that
+    # hold fmpq already may skip the check
+    SMALL_HEIGHT = (10 ** digits).bit_length() - 1
+    _BOUND = fmpz(10) ** digits     # |numerator| < _BOUND and denominator < _BOUND
+    _LIMIT = f"the limit is {digits} digits in the numerator and in the denominator"
+
+
+def _limit_from_environment() -> int:
+    text = os.environ.get(ENVIRONMENT_VARIABLE, "").strip()
+    if not text:
+        return DEFAULT_MAX_DIGITS
+    if not text.isdigit() or int(text) < 1:
+        warnings.warn(f"{ENVIRONMENT_VARIABLE}={text!r} is not a positive integer: the input digit limit stays "
+                      f"{DEFAULT_MAX_DIGITS}", RuntimeWarning, stacklevel=2)
+        return DEFAULT_MAX_DIGITS
+    return int(text)
+
+
+MAX_DIGITS = MAX_TEXT = SMALL_HEIGHT = 0
+set_max_input_digits(_limit_from_environment())
 
 
 def _digit_count(n: fmpz) -> str:

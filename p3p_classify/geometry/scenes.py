@@ -35,7 +35,8 @@ from p3p_classify.exact import linalg as la
 from p3p_classify.exact.precision import precision
 from p3p_classify.table.decomposition import CONDITIONS
 from p3p_classify.errors import GeometryError, InputError
-from p3p_classify.exact.rationals import MAX_DIGITS, rational_sqrt, to_rational
+from p3p_classify.exact import rationals
+from p3p_classify.exact.rationals import rational_sqrt, to_rational
 from p3p_classify.table.polynomials import condition_value, full_polynomial
 from p3p_classify.table.formulas import side_parameters
 
@@ -79,13 +80,12 @@ def _rows(value, what: str, width: int, counts) -> list[tuple]:
         if len(row) != width:
             raise GeometryError(f"{what}[{i}]: expected {width} coordinates, got {len(row)}")
         # an fmpq well within to_rational's size limit is taken as it is (the batch's case: no check, no message)
-        out.append(tuple(v if type(v) is fmpq and v.height_bits() <= _SMALL_HEIGHT else _number(v, f"{what}[{i}][{j}]")
+        small = rationals.SMALL_HEIGHT       # (read now: the limit is a setting)
+        out.append(tuple(v if type(v) is fmpq and v.height_bits() <= small else _number(v, f"{what}[{i}][{j}]")
                          for j, v in enumerate(row)))
     return out
 
 
-#: an fmpq of at most this height (bits) is within to_rational's size limit: 2^_SMALL_HEIGHT <= 10^MAX_DIGITS
-_SMALL_HEIGHT = (10 ** MAX_DIGITS).bit_length() - 1
 
 
 def _number(value, where: str) -> fmpq:

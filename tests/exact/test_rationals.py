@@ -1,5 +1,6 @@
 """Exact input: the documented size limit (1000 digits in numerator and denominator, as written), the
 accepted forms of text and number, and a specific error for everything else."""
+import json
 from decimal import Decimal
 from fractions import Fraction
 
@@ -84,3 +85,37 @@ def test_numpy_and_decimal_inputs():
         to_rational(np.float64("nan"))
     with pytest.raises(InputError, match="exponent too large"):
         to_rational(Decimal("1e999999999"))
+
+
+def test_the_digit_limit_is_a_setting():
+    from p3p_classify import set_max_input_digits
+    from p3p_classify.exact import rationals
+    big = "1" * 2500 + "/7"                  # 8192-bit inputs are about 2467 digits
+    with pytest.raises(InputError, match="the limit is 1000 digits"):
+        to_rational(big)
+    try:
+        set_max_input_digits(3000)
+        assert to_rational(big) == fmpq(int("1" * 2500), 7)
+        with pytest.raises(InputError, match="the limit is 3000 digits"):
+            to_rational("1e-3000")
+    finally:
+        set_max_input_digits(rationals.DEFAULT_MAX_DIGITS)
+    with pytest.raises(InputError, match="positive integer"):
+        set_max_input_digits(0)
+    assert rationals.MAX_DIGITS == 1000 == MAX_DIGITS
+
+
+def test_the_command_line_reads_the_digit_limit_from_the_environment():
+    import os
+    import random
+    rng = random.Random(4)
+    params = [f"{rng.randrange(10 ** 2400)}/{rng.randrange(1, 10 ** 2400)}" for _ in range(3)] + \
+             [f"{rng.randrange(10 ** 2400)}/{10 ** 2399}" for _ in range(2)]
+    refused = run_cli("solve", *params, "--json")
+    assert refused.returncode == 2 and "too many digits" in refused.stderr
+    env = {**os.environ, "P3P_CLASSIFY_MAX_INPUT_DIGITS": "2500"}
+    answered = run_cli("solve", *params, "--json", env=env)
+    assert answered.returncode == 0, answered.stderr
+    assert json.loads(answered.stdout)["n_complex"] == 4
+    junk = run_cli("solve", "1", "1", "1", "1", "1", env={**os.environ, "P3P_CLASSIFY_MAX_INPUT_DIGITS": "many"})
+    assert "is not a positive integer" in junk.stderr
