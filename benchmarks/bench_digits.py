@@ -30,6 +30,7 @@ sys.path.insert(0, os.path.dirname(HERE))
 from flint import arb, arb_poly, fmpq  # noqa: E402
 
 from p3p_classify.engine.solve import solve, solve_point  # noqa: E402
+from p3p_classify.exact.memo import clear_point_memos  # noqa: E402
 from p3p_classify.exact.precision import bits_for_digits, precision, working_precision  # noqa: E402
 from p3p_classify.exact.quartic import CertifiedRoot, certified_real_roots  # noqa: E402
 from p3p_classify.io.report import result_to_dict  # noqa: E402
@@ -38,9 +39,11 @@ GENERIC = ("1/3", "2/5", "-1/7", "6/5", "3/4")
 
 
 def best(fn, repeat: int, setup=None) -> float:
-    """The fastest of ``repeat`` runs of ``fn()`` (or ``fn(setup())``, setup not timed), in seconds."""
+    """The fastest of ``repeat`` runs of ``fn()`` (or ``fn(setup())``, setup not timed), in seconds, each on
+    emptied per-point memos (:mod:`p3p_classify.exact.memo`), as in the other benchmarks."""
     times = []
     for _ in range(repeat):
+        clear_point_memos()         # (before the setup: a line's own solve may leave memos its digits use)
         arg = setup() if setup is not None else None
         t = time.perf_counter()
         fn() if setup is None else fn(arg)

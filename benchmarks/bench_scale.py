@@ -24,10 +24,13 @@ Printed (nothing is asserted; speed is never a test):
   memos (:func:`p3p_classify.exact.memo.clear_point_memos`: a new batch line's cost), and their ratio
   (the aim: at most 0.5);
 * the height exponent (how CPU time grows with the bit height of the parameters: the slope of
-  log time over log height) and the cost of ``--digits`` 30 / 100 / 300.
+  log time over log height) and the cost of ``--digits`` 30 / 100 / 300 / 1000; ``bench_digits.py`` sets
+  them beside their references (one certified isolation; a plain flint Newton refinement) up to 8192 bits
+  and 10^5 digits.
 
 Generic lines are the parameters of ``generate --kind generic`` scenes (a few hundred distinct
-ones, cycled with distinct ids: the engine caches nothing per point, only per stratum).
+ones, cycled with distinct ids; the per-point memos of :mod:`p3p_classify.exact.memo` serve one line
+ only, so cycling does not flatter the figures).
 """
 from __future__ import annotations
 
@@ -202,7 +205,8 @@ def _engine(params, digits: int = 30):
 def strata_table(per_stratum: int, seed: int, repeat: int = 5) -> None:
     from p3p_classify.research.strata import SAMPLERS
     print("\nper stratum: median over its points of the least CPU ms of the engine (classify + solve + curves + "
-          f"30 digits) and of the independent route (no decimals), {repeat} runs each, interleaved; ratio: "
+          f"30 digits) and of the independent route (verify.oracle: resultant, factorisation over Q, every solution "
+          f"exact; no decimals), {repeat} runs each on emptied per-point memos, interleaved; ratio: "
           "median of the per-point ratios")
     print(f"{'stratum':32s} {'engine':>8} {'indep.':>8} {'ratio':>6}")
     rng = random.Random(seed)
@@ -265,7 +269,7 @@ def main(argv=None) -> None:
     ap.add_argument("--batch-only", action="store_true", help="only the batch table (lane and general path)")
     ns = ap.parse_args(argv)
     if ns.quick:
-        ns.batch, ns.pose, ns.strata = "2000,8000", "300,1200", 1
+        ns.batch, ns.pose, ns.strata = "2000,8000", "300,1200", 5
     sizes = lambda text: [int(v) for v in text.split(",") if v and int(v) > 0]  # noqa: E731  (0: skip)
     workers = [int(v) for v in ns.workers.split(",")]
     print(f"bench_scale: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}; python {sys.version.split()[0]}")

@@ -7,7 +7,8 @@ their result types (:class:`SolveResult`, :class:`Classification`, :class:`Scene
 :class:`InputError`, :class:`GeometryError`, :class:`PrecisionError`, :class:`InternalError`).
 The layers, from the bottom up (each imports only the ones before it): ``errors`` -> ``exact``
 -> ``table`` -> ``verify`` -> ``engine`` -> ``geometry`` -> ``io`` -> ``cli``; the tools
-``derive``, ``errata`` and ``research`` sit beside them and are imported by nothing in the layers.
+``derive``, ``errata``, ``research`` and ``groundtruth`` sit beside them, between ``io`` and ``cli``:
+no layer from ``errors`` to ``io`` imports them, and ``cli`` imports them for their commands.
 
 Beside them, three entry points of the tools: :func:`dataset` and :func:`evaluate` (ground
 truth for float solvers, :mod:`p3p_classify.groundtruth`) and :func:`catalogue` (the catalogue of

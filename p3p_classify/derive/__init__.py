@@ -1,7 +1,7 @@
 """Re-derivation and proof of the table (``p3p-classify derive --check``).
 
 A build-and-check tool beside the layers: may import ``errors``, ``exact`` and ``table`` (and
-sympy); nothing in the layers imports it.  Modules, from the bottom up:
+sympy); no layer below ``cli`` imports it (``cli`` runs ``derive --check``).  Modules, from the bottom up:
 
 * ``kernel``: ES, exact pseudo-division, factor certificates, stratum elimination;
 * ``identities``: the identities the proofs cite (``check_*``);

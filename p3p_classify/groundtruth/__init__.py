@@ -1,7 +1,7 @@
 """Ground truth for float P3P solvers: exact datasets (:func:`dataset`) and their evaluation (:func:`evaluate`).
 
 A tool beside the layers (like ``research``): it imports the layers (errors, exact, table,
-geometry; the engine through geometry), and nothing in the layers imports it.
+geometry; the engine through geometry), and no layer below ``cli`` imports it (``cli`` offers its commands).
 
 * :mod:`.datasets`: exact scenes of every generator kind with every exact pose, the float64
   inputs exactly as a peer receives them, and the rounding control;

@@ -1,7 +1,7 @@
 """Research tools beside the layers: exact families, camera-position maps, slices, multiplicity
 structure, the catalogue of strata, stratum samplers, solution-count maps and the physical-maximum search.
 
-May import: any layer; nothing in the layers imports this package.
+May import: any layer below ``cli``; no layer below ``cli`` imports this package (``cli`` offers its commands).
 
 The main entry points: :func:`family` (exact classification along a one-parameter family),
 :func:`camera_map` (exact counts for camera positions on a plane grid), :mod:`.catalogue`
