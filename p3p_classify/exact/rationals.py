@@ -52,19 +52,22 @@ _DECIMAL = re.compile(r"([+-]?)([0-9]*)(?:\.([0-9]*))?(?:[eE]([+-]?[0-9]+))?", r
 #: the environment variable that sets :data:`MAX_DIGITS` when the package is imported
 ENVIRONMENT_VARIABLE = "P3P_CLASSIFY_MAX_INPUT_DIGITS"
 DEFAULT_MAX_DIGITS = 1000
+MIN_MAX_DIGITS = 100
 
 
 def set_max_input_digits(digits: int) -> None:
     """Set the size limit of one input number: its numerator and its denominator, as written (before
-    reduction), have at most ``digits`` decimal digits (default 1000: 1e-999 is read, 1e-1000 refused).
+    reduction), have at most ``digits`` decimal digits (default 1000: 1e-999 is read, 1e-1000 refused; at
+    least 100).
 
     >>> set_max_input_digits(3000); to_rational("1e-2999") == fmpq(1, 10 ** 2999)
     True
     >>> set_max_input_digits(DEFAULT_MAX_DIGITS)
     """
     global MAX_DIGITS, MAX_TEXT, SMALL_HEIGHT, _BOUND, _LIMIT
-    if isinstance(digits, bool) or not isinstance(digits, int) or digits < 1:
-        raise InputError(f"the input digit limit must be a positive integer, got {digits!r}")
+    if isinstance(digits, bool) or not isinstance(digits, int) or digits < MIN_MAX_DIGITS:
+        raise InputError(f"the input digit limit must be an integer of at least {MIN_MAX_DIGITS} (the fast lanes "
+                         f"read numbers of up to 100 digits directly), got {digits!r}")
     MAX_DIGITS = digits
     # text longer than this (after stripping spaces) cannot be a number within the limit: refused before any
     # parsing, so a megabyte of digits costs nothing
@@ -80,8 +83,9 @@ def _limit_from_environment() -> int:
     text = os.environ.get(ENVIRONMENT_VARIABLE, "").strip()
     if not text:
         return DEFAULT_MAX_DIGITS
-    if not text.isdigit() or int(text) < 1:
-        warnings.warn(f"{ENVIRONMENT_VARIABLE}={text!r} is not a positive integer: the input digit limit stays "
+    if not (text.isascii() and text.isdigit()) or int(text) < MIN_MAX_DIGITS:
+        warnings.warn(f"{ENVIRONMENT_VARIABLE}={text!r} is not an integer of at least {MIN_MAX_DIGITS}: the input "
+                      f"digit limit stays "
                       f"{DEFAULT_MAX_DIGITS}", RuntimeWarning, stacklevel=2)
         return DEFAULT_MAX_DIGITS
     return int(text)

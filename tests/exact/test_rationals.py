@@ -100,8 +100,9 @@ def test_the_digit_limit_is_a_setting():
             to_rational("1e-3000")
     finally:
         set_max_input_digits(rationals.DEFAULT_MAX_DIGITS)
-    with pytest.raises(InputError, match="positive integer"):
-        set_max_input_digits(0)
+    for bad in (0, 99, 1.5e3, True):
+        with pytest.raises(InputError, match="at least 100"):
+            set_max_input_digits(bad)
     assert rationals.MAX_DIGITS == 1000 == MAX_DIGITS
 
 
@@ -118,4 +119,4 @@ def test_the_command_line_reads_the_digit_limit_from_the_environment():
     assert answered.returncode == 0, answered.stderr
     assert json.loads(answered.stdout)["n_complex"] == 4
     junk = run_cli("solve", "1", "1", "1", "1", "1", env={**os.environ, "P3P_CLASSIFY_MAX_INPUT_DIGITS": "many"})
-    assert "is not a positive integer" in junk.stderr
+    assert "is not an integer of at least 100" in junk.stderr
