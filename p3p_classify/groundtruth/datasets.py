@@ -286,7 +286,8 @@ def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=No
             raise InputError(f"unknown kind {k!r}; the kinds are: " + "; ".join(f"'{x}'" for x in KINDS) + "; or 'mix'")
     if not isinstance(n, int) or n < 1:
         raise InputError(f"n must be a positive integer, got {n!r}")
-    outside = [k for k in kinds if k in kinds_outside_fov(options.get("fov_deg"))]
+    no_fit = kinds_outside_fov(options.get("fov_deg"))
+    outside = [k for k in kinds if k in no_fit]
     if outside:
         raise InputError(f"kind {outside[0]!r} has a right angle ({' and '.join(RIGHT_ANGLES[outside[0]])}) between two "
                          f"bearings, and a field of view of {options['fov_deg']:g} degrees holds none (90 or less "
@@ -307,7 +308,7 @@ def dataset(kinds, n: int = 100, seed: int = 0, *, workers: int = 1, progress=No
             out.append({"id": len(out), "scene_id": scene_id, **rec})
         for k in kinds_missed:
             missed[k] = missed.get(k, 0) + 1
-    left_out = list(kinds_outside_fov(options.get("fov_deg"))) if "mix" in kinds else []
+    left_out = list(no_fit) if "mix" in kinds else []
     if left_out or missed:
         notes = [f"the blend leaves out {', '.join(left_out)} (a right angle between two bearings does not fit a "
                  f"{options['fov_deg']:g} degree field of view)"] if left_out else []
