@@ -181,11 +181,10 @@ def _fold(node, known: dict):
     return ast.BinOp(left, node.op, right)
 
 
-@lru_cache(maxsize=32)
 def _evaluator_for(zero: tuple):
     """The condition evaluator's integer code (``_evaluate(V0, .., V4, den)``) with the parameters at the
     positions ``zero`` known to be 0: their terms dropped by constant folding, dead lines removed (a stratum's
-    own, shorter code; the same integers)."""
+    own, shorter code; the same integers).  Compiled on each call: :func:`classify_point` keeps one per pattern."""
     ev = condition_evaluator()
     if not zero:
         return ev._evaluate
@@ -214,8 +213,8 @@ def _evaluator_for(zero: tuple):
 
 
 _DECIDED: dict = {}       # bytes(is each condition nonzero) -> _decide's answer (a few hundred patterns at most)
-_NONE_VANISH: list = []   # [_decide's answer where no condition vanishes] (the generic point's; a C-level `0 in`
-                          # test finds it, no key to build)
+#: the key of a point where no condition vanishes (the generic one: a C-level ``0 in`` test finds it, no key to build)
+_NONE_VANISH = bytes([1]) * len(CONDITIONS)
 _EVALUATORS: dict = {}    # zero parameter positions -> _evaluator_for's code (32 at most)
 
 
@@ -227,17 +226,12 @@ def classify_point(params: tuple) -> Classification:
     if fn is None:
         fn = _EVALUATORS[zp] = _evaluator_for(zp)
     ints = fn(*V, den)
-    if 0 not in ints and _NONE_VANISH:
-        decided = _NONE_VANISH[0]
-    else:
-        key = bytes(map(bool, ints))
-        decided = _DECIDED.get(key)
-        if decided is None:
-            if len(_DECIDED) >= 4096:
-                _DECIDED.clear()
-            decided = _DECIDED[key] = _decide(frozenset(n for n, v in zip(ev.names, ints) if v == 0))
-            if not _NONE_VANISH and 0 not in ints:
-                _NONE_VANISH.append(decided)
+    key = _NONE_VANISH if 0 not in ints else bytes(map(bool, ints))
+    decided = _DECIDED.get(key)
+    if decided is None:
+        if len(_DECIDED) >= 4096:
+            _DECIDED.clear()
+        decided = _DECIDED[key] = _decide(frozenset(n for n, v in zip(ev.names, ints) if v == 0))
     sets, components, vanishing, reasons = decided
     return Classification(params, ConditionValues(den, ints, ev), list(sets), list(components), list(vanishing),
                           dict(reasons))

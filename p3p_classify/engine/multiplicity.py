@@ -20,6 +20,8 @@
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 from flint import fmpq_mpoly_ctx, fmpq_poly
 
 from p3p_classify.engine.specialise import conic_at, is_es_resultant, named_coefficients
@@ -93,7 +95,13 @@ def _rows(conic) -> list[fmpq_poly]:
     return [fmpq_poly([F, D, A]), fmpq_poly([E, B]), fmpq_poly([C])]
 
 
-_RESULTANT_ROW: list = []      # [the named coefficients of the table's Res_y(p1, p2), constant first, or None]
+@lru_cache(maxsize=None)
+def _resultant_row():
+    """The named coefficients of the table polynomial that is Res_y(p1, p2), constant first, or None."""
+    from p3p_classify.table.decomposition import POLYNOMIALS
+    rows = ((named_coefficients(n), n) for n in POLYNOMIALS)
+    return next((named[0][1] for named, n in rows if named is not None and len(named) == 1 and is_es_resultant(n)),
+                None)
 
 
 def _resultant_degree(values):
@@ -102,12 +110,7 @@ def _resultant_degree(values):
     Where p1 or p2 keeps a nonzero constant y^2 coefficient it specialises to a nonzero constant times the
     resultant of the specialised p1, p2 (:func:`~p3p_classify.engine.specialise.is_es_resultant`), so the
     degrees agree."""
-    if not _RESULTANT_ROW:
-        from p3p_classify.table.decomposition import POLYNOMIALS
-        rows = ((named_coefficients(n), n) for n in POLYNOMIALS)
-        _RESULTANT_ROW.append(next((named[0][1] for named, n in rows if named is not None and len(named) == 1
-                                    and is_es_resultant(n)), None))
-    row = _RESULTANT_ROW[0]
+    row = _resultant_row()
     if row is None:
         return None
     for i in range(len(row) - 1, -1, -1):

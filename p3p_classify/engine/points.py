@@ -11,8 +11,8 @@ from __future__ import annotations
 from flint import acb, arb, fmpq, fmpq_poly
 
 from p3p_classify.exact.algebraic import AlgebraicNumber, eval_q, image, primitive, roots_of_irreducible
-from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
-from p3p_classify.exact.precision import BASE_PREC, accuracy_bits, next_precision, precision
+from p3p_classify.exact.decimal import digits_of_balls, rational_digits
+from p3p_classify.exact.precision import BASE_PREC, next_precision, precision
 from p3p_classify.exact.bivariate import evaluate_in_y, inverse_mod
 from p3p_classify.table.polynomials import XY
 
@@ -402,11 +402,8 @@ class CertifiedPoint(Point):
         yr = self.y_rational()
         if yr is not None:
             return xs, rational_digits(yr, n)
-        prec, yb = self._yball
-        yb = yb.real
-        if yb.rel_accuracy_bits() >= accuracy_bits(n):      # the fast path's ball suffices (the usual case)
-            return xs, ball_to_decimal(yb, n)
-        return xs, digits_of_balls(self._y_real_ball, n, start=prec, what=f"{n} digits of a solution", first=yb)
+        prec, yb = self._yball          # (the fast path's ball, printed at once when accurate enough)
+        return xs, digits_of_balls(self._y_real_ball, n, start=prec, what=f"{n} digits of a solution", first=yb.real)
 
     def _y_real_ball(self, prec: int):
         return self.balls(prec)[1].real

@@ -317,11 +317,7 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     deg = f.degree()
     if deg <= 0:
         return [], deg < 0                  # f = 0 (degree -1): a curve; a nonzero constant: no point
-    if deg == 1:                            # a line is irreducible; its root at hand
-        factor = primitive(f)
-        factors, x0 = [(factor, 1)], fmpq(-factor[0], factor[1])
-    else:
-        factors, x0 = factor_over_q(f), None
+    factors = [(primitive(f), 1)] if deg == 1 else factor_over_q(f)     # a line is irreducible
     if found is not None and is_es_resultant(fx):
         found["resultant"] = factors
     if gy != FREE and equivalent_y_equation(fx, gy) is not None:
@@ -331,12 +327,11 @@ def _solve_set(ts: TriangularSet, params, values=None, found=None) -> tuple[list
     points = []
     curve = False
     g = in_y_at(gy, params) if gy != FREE else None
-    root = x0                   # the root of a linear f, else None
     for factor, _ in factors:
         if g is None:
             curve = True
             continue
-        x0 = root if root is not None else fmpq(-factor[0], factor[1]) if factor.degree() == 1 else None
+        x0 = fmpq(-factor[0], factor[1]) if factor.degree() == 1 else None      # x rational: its value
         phi = fmpq_poly(factor)
         d = len(g) - 1          # y-degree of the set's polynomial on this stratum (x0: x rational, values)
         init = g[d](x0) if x0 is not None else g[d] % phi
@@ -462,35 +457,38 @@ def _vertical_curve(params: tuple, cls: Classification, values) -> SolveResult |
         q = fmpq(f[0]) / fmpq(f[1])
         m = (int(q.p), int(q.q))
     n, d = m
-    A, B, C, D, E, F = conic_integers("p1", params)
-    g1 = d * D - n * A
-    if C or d * E != n * B or d * d * F != n * g1:
-        return None
-    a1, b1 = A, B
-    A, B, C, D, E, F = conic_integers("p2", params)
-    g2 = d * D - n * A
-    if C or d * E != n * B or d * d * F != n * g2:
-        return None
-    det = a1 * B - A * b1
-    if not det:
-        if a1 * g2 == A * g1 and b1 * g2 == B * g1:
+    lines = []
+    for conic in ("p1", "p2"):
+        A, B, C, D, E, F = conic_integers(conic, params)
+        g = d * D - n * A
+        if C or d * E != n * B or d * d * F != n * g:
             return None
-    elif b1 * g2 - B * g1 + n * det:
+        lines.append((A, B, g))
+    (a1, b1, g1), (a2, b2, g2) = lines
+    det = a1 * b2 - a2 * b1
+    if not det:
+        if a1 * g2 == a2 * g1 and b1 * g2 == b2 * g1:
+            return None
+    elif b1 * g2 - b2 * g1 + n * det:
         return None
     got = _VERTICAL.get(m)
     if got is None:
         if len(_VERTICAL) >= 256:
             _VERTICAL.clear()
-        cn = -n                                 # c = cn / d
-        line = _XY.from_dict({(1, 0): 1, (0, 0): fmpq(n, d)} if n else {(1, 0): 1})
-        curve = Curve(line, line_is_physical(d, 0, -cn, params[2]))
-        got = _VERTICAL[m] = (curve, "infinitely many solutions: p1 and p2 share the curve(s) " + curve)
+        line = _XY.from_dict({(1, 0): 1, (0, 0): fmpq(n, d)} if n else {(1, 0): 1})      # x + n/d = x - c
+        curve = Curve(line, line_is_physical(d, 0, n, params[2]))
+        got = _VERTICAL[m] = (curve, _curve_warning([curve]))
     curve, message = got
     result = SolveResult(params, cls, [], True)
     result._solutions = []                  # no isolated solution
     result.curves = [curve]
     result.warnings.append(message)
     return result
+
+
+def _curve_warning(curves) -> str:
+    """The warning of a result with curves of solutions."""
+    return "infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(curves)
 
 
 def _solve_exact(params: tuple, cls: Classification, rows=None) -> SolveResult:
@@ -517,7 +515,7 @@ def _solve_exact(params: tuple, cls: Classification, rows=None) -> SolveResult:
             curve_polys = [in_y(f) for f in factors]
             result.points = [pt for pt in points if not any(pt.vanishes(c) for c in curve_polys)]
         isolated_multiplicities(params, result.points)
-        result.warnings.append("infinitely many solutions: p1 and p2 share the curve(s) " + ", ".join(result.curves))
+        result.warnings.append(_curve_warning(result.curves))
     else:
         intersection_multiplicities(params, result.points, found.get("resultant"), values)
     return result

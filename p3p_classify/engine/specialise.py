@@ -122,12 +122,17 @@ def integer_rows(name: str, zero: tuple = ()):
             entries.append(_horner({e + (D - sum(e),): v for e, v in c.items()}) if c else "0")
         codes.append("(" + "".join(e + ", " for e in entries) + ")")
         degrees.append(D)
-    value = "".join(c + ", " for c in codes)
+    return _compiled(f"integer rows of {name}", "".join(c + ", " for c in codes)), tuple(degrees)
+
+
+def _compiled(label: str, value: str):
+    """``f(P, Q, R, A, B, d)`` returning the tuple ``(value)`` (the code of :func:`_horner`'s sums, items
+    followed by commas), with the powers it names computed first (:func:`_power_lines`)."""
     body = "".join(f"    {line}\n" for line in _power_lines(value))
-    source = f"def rows({', '.join(_VARS)}):\n{body}    return ({value})\n"
+    source = f"def f({', '.join(_VARS)}):\n{body}    return ({value})\n"
     namespace: dict = {"__builtins__": {}}
-    exec(compile(source, f"<integer rows of {name}>", "exec"), namespace)  # noqa: S102 - our own code
-    return namespace["rows"], tuple(degrees)
+    exec(compile(source, f"<{label}>", "exec"), namespace)  # noqa: S102 - our own code
+    return namespace["f"]
 
 
 _LAST_POINT: list = last_point_memo((None, None))        # [(params, (den, integers, zeros))]: the last point's, reused (one
@@ -394,12 +399,7 @@ def _integer_conic(name: str, zero: tuple):
     D = max((sum(e) for terms in coeffs.values() for e in terms), default=0)
     codes = [_horner({e + (D - sum(e),): v for e, v in coeffs[ij].items()}) if ij in coeffs else "0"
              for ij in _CONIC_EXPONENTS]
-    value = ", ".join(codes)
-    body = "".join(f"    {line}\n" for line in _power_lines(value))
-    source = f"def conic({', '.join(_VARS)}):\n{body}    return ({value},)\n"
-    namespace: dict = {"__builtins__": {}}
-    exec(compile(source, f"<integer conic of {name}>", "exec"), namespace)  # noqa: S102 - our own code
-    return namespace["conic"]
+    return _compiled(f"integer conic of {name}", "".join(c + ", " for c in codes))
 
 
 def conic_integers(name: str, params) -> tuple:

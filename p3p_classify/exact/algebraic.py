@@ -27,7 +27,7 @@ from flint import acb, arb, fmpq, fmpq_poly, fmpz_poly
 from p3p_classify.errors import InternalError
 from p3p_classify.exact.decimal import ball_to_decimal, digits_of_balls, rational_digits
 from p3p_classify.exact.isolation import isolate, refine_real_root
-from p3p_classify.exact.precision import (BASE_PREC, accuracy_bits, check_precision, next_precision, precision,
+from p3p_classify.exact.precision import (BASE_PREC, check_precision, next_precision, precision,
                                           working_precision)
 
 __all__ = ["AlgebraicNumber", "roots_of", "roots_of_irreducible", "primitive", "factor_over_q", "eval_q", "arb_interval",
@@ -168,10 +168,7 @@ class AlgebraicNumber:
             return rational_digits(self.rational, n)
         if not self.is_real:
             raise ValueError("digits() of a non-real number; use complex_digits()")
-        x = self._ball.real
-        if x.rel_accuracy_bits() >= accuracy_bits(n):
-            return ball_to_decimal(x, n)
-        return digits_of_balls(self.real_ball, n, what=f"{n} digits of an algebraic number")
+        return digits_of_balls(self.real_ball, n, what=f"{n} digits of an algebraic number", first=self._ball.real)
 
     def complex_digits(self, n: int = 15) -> tuple[str, str]:
         """Real and imaginary parts as decimal strings, ``n`` digits (approximate: for display)."""

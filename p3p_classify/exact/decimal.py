@@ -218,10 +218,13 @@ def digits_of_balls(ball_at, digits: int, start: int | None = None, what: str = 
     The precision starts at ``start`` (default :func:`~p3p_classify.exact.precision.working_precision`)
     and grows by the shortfall (:func:`~p3p_classify.exact.precision.next_precision`) until the ball
     has :func:`~p3p_classify.exact.precision.accuracy_bits` of relative accuracy.  ``first``, if
-    given, is the ball ``ball_at(start)`` already at hand (used when the loop starts at ``start``).
+    given, is a ball of the number already at hand: printed at once when it is accurate enough (no
+    precision asked for), else the loop's first ball when it starts at ``start`` (``ball_at(start)``).
     The number must not be 0 (a ball of 0 never gains relative accuracy); decide that exactly first.
     """
     need = accuracy_bits(digits)
+    if first is not None and first.is_finite() and first.rel_accuracy_bits() >= need:
+        return ball_to_decimal(first, digits)
     prec = working_precision(digits)
     if start is not None and start >= prec:
         prec = start
